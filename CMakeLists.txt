@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.25)
+project(smcbench VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Benchmark and Monte Carlo robustness suite for sliding-mode manipulator control")
+
+option(SMCBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SMCBENCH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(SMCBENCH_WITH_MPI "Split sweeps across MPI ranks (Open MPI)" OFF)
+option(SMCBENCH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+if(SMCBENCH_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+# Revision recorded in manifests; "unknown" outside a git checkout.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SMCBENCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR SMCBENCH_GIT_REVISION STREQUAL "")
+  set(SMCBENCH_GIT_REVISION "unknown")
+endif()
+
+set(SMCBENCH_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+if(SMCBENCH_WARNINGS_AS_ERRORS)
+  list(APPEND SMCBENCH_WARNING_FLAGS -Werror)
+endif()
+
+add_library(smcbench
+  src/io/atomic_file.cpp
+  src/io/csv_writer.cpp
+  src/scenario/scenario.cpp
+  src/scenario/scenario_schema.cpp
+  src/scenario/scenario_loader.cpp
+  src/model/two_link_arm.cpp
+  src/reference/reference_trajectory.cpp
+  src/control/dare.cpp
+  src/control/lqr.cpp
+  src/control/error_model.cpp
+  src/control/controller.cpp
+  src/control/csmc.cpp
+  src/control/osmc.cpp
+  src/control/controller_registry.cpp
+  src/control/controller_set.cpp
+  src/sim/random_stream.cpp
+  src/sim/disturbance.cpp
+  src/sim/plant.cpp
+  src/sim/closed_loop.cpp
+  src/metrics/metrics.cpp
+  src/sim/trajectory.cpp
+)
+add_library(smcbench::smcbench ALIAS smcbench)
+target_include_directories(smcbench PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(smcbench PRIVATE ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(smcbench
+  PUBLIC Eigen3::Eigen
+  PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_compile_options(smcbench PRIVATE ${SMCBENCH_WARNING_FLAGS})
+target_compile_definitions(smcbench PRIVATE
+  SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
+
+add_executable(smcbench_cli src/cli/main.cpp)
+set_target_properties(smcbench_cli PROPERTIES OUTPUT_NAME smcbench
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(smcbench_cli PRIVATE smcbench yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
+                      OpenMP::OpenMP_CXX)
+target_include_directories(smcbench_cli PRIVATE ${RANDOM123_INCLUDE_DIR})
+target_compile_options(smcbench_cli PRIVATE ${SMCBENCH_WARNING_FLAGS})
+target_compile_definitions(smcbench_cli PRIVATE
+  SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}"
+  SMCBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SMCBENCH_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/smcbench")
+
+# ---- install + package config: find_package(smcbench CONFIG REQUIRED) ----
+install(TARGETS smcbench EXPORT smcbenchTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS smcbench_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/smcbench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY scenarios reports/ DESTINATION ${CMAKE_INSTALL_DATADIR}/smcbench
+        PATTERN "latest" EXCLUDE PATTERN "*.sqlite*" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+install(EXPORT smcbenchTargets NAMESPACE smcbench::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smcbench)
+configure_package_config_file(cmake/smcbenchConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/smcbenchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smcbench)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/smcbenchConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/smcbenchConfig.cmake ${PROJECT_BINARY_DIR}/smcbenchConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smcbench)
+
+if(SMCBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SMCBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

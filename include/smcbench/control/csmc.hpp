@@ -1,0 +1,21 @@
+// Classical discrete sliding-mode control (SPEC §4; seed eq. 20–24):
+//
+//   σ(k) = D x(k),  D = [Λ, I]
+//   u(k) = −(D Hd)⁻¹ (D Gd x(k) + D d̂(k)) − K sw(σ(k))
+//
+// The equivalent part drives σ(k+1) to D Hd (ρ(k) − ρ(k−1)) in one step (zero for a constant
+// disturbance). Defaults: Λ = 5 I, K = 0, sign, estimate on.
+#pragma once
+
+#include "smcbench/control/controller.hpp"
+
+namespace smcbench {
+
+class Csmc final : public SlidingModeController {
+ public:
+  Csmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model);
+  std::unique_ptr<Controller> clone() const override;
+  Eigen::Vector2d compute(int k, const Eigen::Vector4d& x) override;
+};
+
+}  // namespace smcbench

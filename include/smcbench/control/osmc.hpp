@@ -1,0 +1,54 @@
+// Optimal sliding-mode control (SPEC §4; seed eq. 25–42): an integral sliding surface on an
+// LQR gain E(k) (eq. 34, P from the DARE 35 or the backward recursion 33).
+//
+//   σ(k) = D x(k) − D x(0) + h(k),  h(0) = 0,
+//   h(k) = h(k−1) − D (Gd(k−1) − Hd(k−1) E(k−1) − I) x(k−1)                      (eq. 25–26)
+//   law equivalent:  u(k) = −E x(k) − (D Hd)⁻¹ (σ(k) + D d̂(k)) − K sw(σ(k))       (eq. 38 + 39)
+//   law seed_eq42:   u(k) = −E x(k) − K sw(σ(k))                                  (eq. 42)
+//
+// On the sliding surface the error follows the LQR closed loop (Gd − Hd E) x (eq. 36 vs 41).
+// Defaults: Q = 60 I, R = diag(1, 0.5), Λ = 0 (D = [0, I]), K = 0, sign, estimate on, per_step.
+#pragma once
+
+#include "smcbench/control/controller.hpp"
+
+namespace smcbench {
+
+/// The gain schedule of an OSMC design, per step k = 0 … N.
+struct OsmcSchedule {
+  std::vector<SurfaceStep> surface;
+  std::vector<Matrix24> E;  ///< LQR gain E(k)
+  std::vector<Matrix24> M;  ///< D (Gd(k) − Hd(k) E(k) − I), the increment of h (eq. 26)
+};
+
+/// E(k) for every step under the configured gain schedule (SPEC §4):
+/// per_step: E from the DARE at (Gd(k), Hd(k)); fixed_final: one DARE at the reference's final
+/// rest point; finite_horizon: backward Riccati recursion with the DARE at step N as terminal P.
+/// @throws std::runtime_error when a DARE has no stabilising solution.
+std::vector<Matrix24> osmc_gains(const ErrorModel& model, const ControllerConfig& config);
+
+class Osmc final : public SlidingModeController {
+ public:
+  Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model);
+  /// With a given gain schedule (tests and benchmarks build one by hand).
+  Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+       std::vector<Matrix24> gains);
+  std::unique_ptr<Controller> clone() const override;
+  void reset() override;
+  Eigen::Vector2d compute(int k, const Eigen::Vector4d& x) override;
+
+  const OsmcSchedule& schedule() const { return *schedule_; }
+
+ private:
+  Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+       std::shared_ptr<const OsmcSchedule> schedule);
+  static std::shared_ptr<const OsmcSchedule> make_schedule(const ErrorModel& model,
+                                                           const ControllerConfig& config,
+                                                           std::vector<Matrix24> gains);
+
+  std::shared_ptr<const OsmcSchedule> schedule_;
+  Eigen::Vector2d h_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d Dx0_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace smcbench

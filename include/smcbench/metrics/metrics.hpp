@@ -1,0 +1,60 @@
+// Tracking, chattering and effort metrics of one run (SPEC §6, contract: names as written).
+//
+// Over samples k = 0 … N (spacing Te), per joint i with e = x[0:2]:
+//   rmse_qi = sqrt(mean e_i²), iae_qi = Σ Te |e_i|, ise_qi = Σ Te e_i², itae_qi = Σ Te t_k |e_i|,
+//   max_err_qi = max |e_i|, final_err_qi = |e_i(N)|, ss_max_err_qi = max |e_i| for t_k ≥ t_ss,
+//   settling_time_qi = smallest t_k with |e_i(j)| ≤ tol for all j ≥ k (null if never);
+// on the applied torque τ_i:
+//   tv_taui = Σ_{k≥1} |Δτ_i| / T, ss_tv_taui = the same over the steady-state window / its length,
+//   hf_ratio_taui = share of the spectral energy of mean-removed τ_i (steady-state window) above
+//   hf_cutoff, sign_changes_taui = sign changes of Δτ_i per second in the window,
+//   rms_taui = sqrt(mean τ_i²), max_abs_taui = max |τ_i|.
+// A null metric is NaN here (an empty CSV field, JSON null).
+// For a diverged run, the metrics cover the samples recorded before divergence; window metrics
+// with no sample in the window are null, and per-second rates use the time covered.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "smcbench/scenario/scenario.hpp"
+#include "smcbench/sim/trajectory.hpp"
+
+namespace smcbench {
+
+constexpr std::size_t kMetricCount = 28;
+using MetricValues = std::array<double, kMetricCount>;
+
+/// Metric names in output order (rmse_q1, rmse_q2, iae_q1, …).
+const std::array<std::string, kMetricCount>& metric_names();
+/// Index of a metric by name; kMetricCount if unknown.
+std::size_t metric_index(const std::string& name);
+
+/// Every metric of SPEC §6 for the recorded part of `trajectory`.
+MetricValues compute_metrics(const Trajectory& trajectory, const SimulationConfig& simulation);
+
+/// {"status": "ok"|"diverged", "diverged_at": s|null, <metric>: value|null …}.
+nlohmann::json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory);
+
+// Building blocks on a strided series (exposed for tests on synthetic signals).
+struct Series {
+  const double* data;
+  std::size_t size;
+  std::size_t stride;  ///< in doubles
+  double operator[](std::size_t i) const { return data[i * stride]; }
+};
+
+/// Σ |v(k) − v(k−1)| over the series.
+double total_variation(const Series& v);
+/// Share of the one-sided spectral energy of the mean-removed series above `cutoff` [Hz], for
+/// samples spaced `dt` [s] (Goertzel per bin; 0 for a constant series).
+double high_frequency_ratio(const Series& v, double dt, double cutoff);
+/// Number of sign changes of the increments Δv (zero increments are skipped).
+int increment_sign_changes(const Series& v);
+/// Smallest t_k such that |v(j)| ≤ tol for all j ≥ k; NaN if the last sample is outside.
+double settling_time(const Series& v, double dt, double tol);
+
+}  // namespace smcbench

@@ -1,0 +1,155 @@
+// The scenario: a complete, immutable description of what to simulate (SPEC §1–7).
+//
+// Every field carries the SPEC default, so a default-constructed Scenario is the paper's nominal
+// case. These are plain data: the model, reference, controllers and simulator are built from them
+// by the later layers. Units are SI (kg, m, s, rad, N·m) unless a comment says otherwise.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace smcbench {
+
+using Pair = std::array<double, 2>;  // one value per joint
+using Quad = std::array<double, 4>;  // one value per error state x1…x4
+
+/// Which equations of the arm are used (SPEC §1).
+enum class ModelVariant { kCorrected, kSeedLiteral };
+/// Factorisation of the Coriolis/centrifugal term C(q, q̇) (SPEC §1); both give the same C q̇.
+enum class CoriolisForm { kChristoffel, kSeed };
+
+/// Parameters of the 2-link arm with point masses at the link ends (SPEC §1, paper eq. 2–5).
+/// Defaults: the Man–Paplinski–Wu benchmark arm.
+struct ArmParameters {
+  double m1 = 0.5;   ///< mass at the end of link 1 [kg]
+  double m2 = 1.5;   ///< mass at the end of link 2 [kg]
+  double l1 = 1.0;   ///< length of link 1 [m]
+  double l2 = 0.8;   ///< length of link 2 [m]
+  double J1 = 5.0;   ///< joint-1 actuator inertia, on b11 only [kg·m²]
+  double J2 = 5.0;   ///< joint-2 actuator inertia, on b22 only [kg·m²]
+  double g = 9.8;    ///< gravitational acceleration [m/s²]
+  ModelVariant variant = ModelVariant::kCorrected;
+  CoriolisForm coriolis = CoriolisForm::kChristoffel;
+  Pair viscous{0.0, 0.0};  ///< viscous friction per joint [N·m·s/rad]; plant only
+  Pair coulomb{0.0, 0.0};  ///< Coulomb friction per joint [N·m]; plant only
+  double payload = 0.0;    ///< extra point mass carried at the end of link 2 [kg]; plant only
+};
+
+enum class ReferenceType { kSeedExponential, kSinusoid, kStep };
+
+/// Desired joint trajectory qd(t) (SPEC §2).
+struct ReferenceConfig {
+  ReferenceType type = ReferenceType::kSeedExponential;
+  // sinusoid: qd = offset + amplitude ⊙ sin(2π frequency t + phase); step: qd = offset for
+  // t < time, offset + amplitude after it (smoothed by nothing: a true step).
+  Pair offset{0.0, 0.0};     ///< [rad]
+  Pair amplitude{0.5, 0.5};  ///< [rad]
+  Pair frequency{0.2, 0.2};  ///< [Hz]
+  Pair phase{0.0, 0.0};      ///< [rad]
+  double time = 1.0;         ///< step time [s]
+};
+
+struct InitialState {
+  Pair q{1.0, 1.5};   ///< q(0) [rad]
+  Pair dq{0.0, 0.0};  ///< q̇(0) [rad/s]
+};
+
+/// Closed-loop simulation and metric settings (SPEC §5–6).
+struct SimulationConfig {
+  double horizon = 10.0;            ///< T [s]
+  double sample_time = 0.05;        ///< Te, control period [s]
+  int substeps = 50;                ///< RK4 steps per control period
+  double steady_state_from = 5.0;   ///< start of the steady-state window [s]
+  double settle_tol = 0.01;         ///< settling band [rad]
+  double hf_cutoff = 2.0;           ///< chattering cut-off frequency [Hz]
+  double divergence_limit = 1000.0; ///< |q| or |q̇| above this ends a run as diverged
+};
+
+enum class DisturbanceType { kConstant, kStep, kSinusoid, kWhiteNoise, kImpulse };
+
+/// One additive joint-torque disturbance τ_dist(t) (SPEC §5); the list is summed.
+struct DisturbanceConfig {
+  DisturbanceType type = DisturbanceType::kSinusoid;
+  Pair value{0.0, 0.0};      ///< constant, step, impulse [N·m]
+  double time = 0.0;         ///< step and impulse start [s]
+  double duration = 0.0;     ///< impulse length [s]
+  Pair amplitude{0.0, 0.0};  ///< sinusoid [N·m]
+  Pair frequency{1.0, 1.0};  ///< sinusoid [Hz]
+  Pair phase{0.0, 0.0};      ///< sinusoid [rad]
+  Pair std{0.0, 0.0};        ///< white noise standard deviation, held per substep [N·m]
+};
+
+/// Gaussian measurement noise added to q and q̇ before the controller sees them.
+struct SensorNoiseConfig {
+  Pair position_std{0.0, 0.0};  ///< [rad]
+  Pair velocity_std{0.0, 0.0};  ///< [rad/s]
+};
+
+struct ActuatorConfig {
+  Pair torque_limit{std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};  ///< |τ_i| ≤ limit [N·m]
+};
+
+enum class SwitchingFunction { kSign, kSat, kTanh };
+enum class OsmcLaw { kEquivalent, kSeedEq42 };
+enum class GainSchedule { kPerStep, kFixedFinal, kFiniteHorizon };
+
+/// One controller of a scenario (SPEC §4). Fields a type does not use are ignored by it; the
+/// per-type defaults (CSMC Λ = 5 I, OSMC Λ = 0) are applied by the loader from the registry.
+struct ControllerConfig {
+  std::string name = "csmc";
+  std::string type = "csmc";
+  Pair surface_lambda{5.0, 5.0};  ///< Λ of D = [Λ, I]
+  Pair switching_gain{0.0, 0.0};  ///< K [N·m after (DHd)⁻¹ scaling: units of u]
+  SwitchingFunction switching = SwitchingFunction::kSign;
+  double boundary_layer = 0.05;   ///< φ of sat and tanh
+  bool disturbance_estimate = true;
+  Quad Q{60.0, 60.0, 60.0, 60.0};  ///< diagonal of the LQR state weight (OSMC)
+  Pair R{1.0, 0.5};                ///< diagonal of the LQR input weight (OSMC)
+  OsmcLaw law = OsmcLaw::kEquivalent;
+  GainSchedule gain_schedule = GainSchedule::kPerStep;
+};
+
+enum class Sampler { kRandom, kLhs, kSobol, kGrid };
+enum class Distribution { kUniform, kNormal, kLognormal, kGrid };
+
+/// Distribution of one swept scenario field (SPEC §7). Each numeric entry is either one value
+/// (broadcast over a vector field) or one value per element.
+struct ParameterDistribution {
+  std::string path;  ///< dotted path of the field, e.g. "plant.m2"
+  Distribution dist = Distribution::kUniform;
+  std::vector<double> low, high, rel, mean, std, min, max, median, sigma;
+  std::vector<std::vector<double>> values;  ///< grid values (scalars are 1-element rows)
+};
+
+struct SweepConfig {
+  int runs = 1000;
+  unsigned long long seed = 20261213ULL;
+  Sampler sampler = Sampler::kRandom;
+  std::vector<ParameterDistribution> parameters;
+};
+
+/// A complete scenario. `plant` is already resolved (model + overrides of the file).
+struct Scenario {
+  std::string name = "unnamed";
+  ArmParameters model;
+  ArmParameters plant;
+  ReferenceConfig reference;
+  InitialState initial;
+  SimulationConfig simulation;
+  std::vector<DisturbanceConfig> disturbances;
+  SensorNoiseConfig sensor_noise;
+  ActuatorConfig actuator;
+  std::vector<ControllerConfig> controllers;
+  SweepConfig sweep;
+
+  /// Number of control periods N = T / Te (steps k = 0 … N).
+  int steps() const;
+};
+
+/// The SPEC default controller list: CSMC and OSMC with their SPEC defaults.
+std::vector<ControllerConfig> default_controllers();
+
+}  // namespace smcbench

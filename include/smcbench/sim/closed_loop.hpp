@@ -1,0 +1,44 @@
+// One closed-loop run of a controller on the plant (SPEC §5):
+//
+// at each control step k = 0 … N (t_k = k Te): measure x(k) (plus sensor noise), compute u(k),
+// apply τ(k) = τd(k) − u(k), saturated to the actuator limit, held constant on [t_k, t_{k+1})
+// while RK4 integrates the plant with `substeps` steps. A run diverges when, at the end of a
+// period, a state is non-finite or |q| or |q̇| exceeds the divergence limit: it stops there with
+// status `diverged` — a result, never an exception.
+#pragma once
+
+#include <cstdint>
+
+#include "smcbench/control/controller.hpp"
+#include "smcbench/scenario/scenario.hpp"
+#include "smcbench/sim/disturbance.hpp"
+#include "smcbench/sim/plant.hpp"
+#include "smcbench/sim/trajectory.hpp"
+
+namespace smcbench {
+
+/// Everything a run needs except the controller: the plant, its disturbances and sensor noise
+/// for run `run` of `seed` (common random numbers: every controller of a run gets the same).
+class ClosedLoop {
+ public:
+  ClosedLoop(const Scenario& scenario, std::uint64_t seed, std::uint64_t run);
+
+  /// Runs `controller` (reset first) and records into `trajectory`, whose storage is reused.
+  /// Allocates nothing once `trajectory` has N + 1 samples of capacity.
+  void run(Controller& controller, Trajectory& trajectory) const;
+
+  const Plant& plant() const { return plant_; }
+
+ private:
+  Plant plant_;
+  DisturbanceSet disturbances_;
+  RandomStream sensor_stream_;
+  SensorNoiseConfig sensor_noise_;
+  bool has_sensor_noise_;
+  Eigen::Vector2d torque_limit_;
+  ArmState initial_;
+  SimulationConfig simulation_;
+  int steps_;
+};
+
+}  // namespace smcbench

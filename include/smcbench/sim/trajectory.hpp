@@ -1,0 +1,35 @@
+// The recorded samples of one closed-loop run, k = 0 … N (SPEC §5, §8 trajectory.csv).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace smcbench {
+
+struct TrajectorySample {
+  double t;
+  Eigen::Vector2d q, dq;    ///< plant state (true, not measured)
+  Eigen::Vector2d qd, dqd;  ///< reference
+  Eigen::Vector4d x;        ///< true tracking error [qd − q; q̇d − q̇]
+  Eigen::Vector2d u;        ///< applied u = τd − τ_applied
+  Eigen::Vector2d tau;      ///< applied torque (after saturation)
+  Eigen::Vector2d sigma;    ///< the controller's σ(k)
+};
+
+enum class RunStatus { kOk, kDiverged };
+
+struct Trajectory {
+  std::vector<TrajectorySample> samples;  ///< capacity N + 1, reused across runs
+  int size = 0;                           ///< samples recorded
+  RunStatus status = RunStatus::kOk;
+  double diverged_at = 0.0;               ///< [s], meaningful when diverged
+};
+
+/// The header of trajectory.csv (SPEC §8, contract).
+const char* trajectory_csv_header();
+/// trajectory.csv as text, values with 17 significant digits.
+std::string trajectory_to_csv(const Trajectory& trajectory);
+
+}  // namespace smcbench

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Figures of one `smcbench simulate` output directory: the paper's Fig. 2-9.
+
+Writes DIR/figures/figN_*.png (every controller overlaid, the reference dashed) and
+DIR/<controller>/figures.png (Fig. 2-9 of that controller as one 4x2 panel).
+"""
+import json
+import os
+import sys
+
+try:
+    import numpy as np
+    import smcbench_style as style
+    import matplotlib.pyplot as plt
+except ImportError as error:  # pragma: no cover - depends on the machine
+    sys.exit(f"plot_simulation.py: {error}; install python3-matplotlib and python3-numpy")
+
+
+def load(directory):
+    with open(os.path.join(directory, "metrics.json"), encoding="utf-8") as f:
+        metrics = json.load(f)
+    runs = {}
+    for name in metrics["controllers"]:
+        path = os.path.join(directory, name, "trajectory.csv")
+        runs[name] = np.genfromtxt(path, delimiter=",", names=True)
+    return metrics, runs
+
+
+def overlay(directory, runs):
+    out = os.path.join(directory, "figures")
+    os.makedirs(out, exist_ok=True)
+    for stem, column, label, reference in style.PAPER_FIGURES:
+        fig, ax = plt.subplots(figsize=(5.5, 3.2))
+        if reference is not None:
+            first = next(iter(runs.values()))
+            ax.plot(first["t"], first[reference], "k--", label="reference")
+        for i, (name, data) in enumerate(runs.items()):
+            ax.plot(data["t"], data[column], color=style.COLORS[i % len(style.COLORS)], label=name)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(label)
+        ax.set_title(f"Fig. {stem[3]}: {column}")
+        ax.legend()
+        style.save_atomically(fig, os.path.join(out, stem + ".png"))
+
+
+def panels(directory, runs):
+    for name, data in runs.items():
+        fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True)
+        for ax, (stem, column, label, reference) in zip(axes.T.flat, style.PAPER_FIGURES):
+            if reference is not None:
+                ax.plot(data["t"], data[reference], "k--", label="reference")
+            ax.plot(data["t"], data[column], color=style.COLORS[0], label=name)
+            ax.set_ylabel(label)
+            ax.set_title(f"Fig. {stem[3]}", fontsize=8)
+        for ax in axes[-1]:
+            ax.set_xlabel("t [s]")
+        fig.suptitle(f"{name}: paper Fig. 2-9")
+        fig.tight_layout()
+        style.save_atomically(fig, os.path.join(directory, name, "figures.png"))
+
+
+def main(argv):
+    if len(argv) != 2:
+        sys.exit("usage: plot_simulation.py SIMULATE_OUTPUT_DIR")
+    metrics, runs = load(argv[1])
+    overlay(argv[1], runs)
+    panels(argv[1], runs)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

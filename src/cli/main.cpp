@@ -1,0 +1,217 @@
+// smcbench: the command line (SPEC §8). Exit codes: 0 success, 1 a check failed, 2 bad input.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "smcbench/control/controller_set.hpp"
+#include "smcbench/io/atomic_file.hpp"
+#include "smcbench/metrics/metrics.hpp"
+#include "smcbench/model/two_link_arm.hpp"
+#include "smcbench/scenario/scenario_loader.hpp"
+#include "smcbench/sim/closed_loop.hpp"
+
+namespace fs = std::filesystem;
+using namespace smcbench;
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+
+// Bad input from the user: message printed, exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<Override> overrides;
+  for (const auto& s : sets) overrides.push_back(parse_override(s));
+  return overrides;
+}
+
+// The folder holding reports/ and scenarios/: the source tree, or the installed data dir.
+fs::path data_dir() {
+  if (const char* env = std::getenv("SMCBENCH_DATA_DIR")) return env;
+  if (fs::exists(fs::path(SMCBENCH_SOURCE_DIR) / "reports")) return SMCBENCH_SOURCE_DIR;
+  return SMCBENCH_DATA_DIR;
+}
+
+int run_process(const std::vector<std::string>& argv, bool quiet) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot start " + argv.front());
+  if (pid == 0) {
+    if (quiet) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+    }
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    ::execvp(args[0], args.data());
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+// A Python that can import matplotlib: Debian's /usr/bin/python3 first (the first python3 on
+// PATH may lack Debian's packages), then python3 from PATH.
+std::string find_plotting_python() {
+  for (const std::string candidate : {"/usr/bin/python3", "python3"}) {
+    if (run_process({candidate, "-c", "import matplotlib, numpy"}, true) == 0) return candidate;
+  }
+  throw UsageError(
+      "figures need Python 3 with matplotlib and numpy (apt-get install python3-matplotlib "
+      "python3-numpy), or pass --no-figures");
+}
+
+Scenario load(const std::string& path, const std::vector<std::string>& sets) {
+  return load_scenario_file(path, parse_overrides(sets));
+}
+
+void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
+
+// `smcbench model`: B, C, G and q̈ at one state, for inspection.
+int command_model(const std::string& scenario_path, const std::vector<std::string>& sets,
+                  const std::vector<double>& q, const std::vector<double>& dq,
+                  const std::vector<double>& tau, bool plant) {
+  const Scenario s = scenario_path.empty()
+                         ? load_scenario_text("{}", "defaults", parse_overrides(sets))
+                         : load(scenario_path, sets);
+  const TwoLinkArm arm(plant ? s.plant : s.model);
+  const Eigen::Vector2d qv(q[0], q[1]), dqv(dq[0], dq[1]), tv(tau[0], tau[1]);
+  const Eigen::Matrix2d B = arm.inertia(qv), C = arm.coriolis(qv, dqv);
+  const Eigen::Vector2d G = arm.gravity(qv), ddq = arm.forward_dynamics(qv, dqv, tv);
+  auto mat = [](const Eigen::Matrix2d& M) {
+    return nlohmann::json::array({{M(0, 0), M(0, 1)}, {M(1, 0), M(1, 1)}});
+  };
+  print_json({{"q", q},
+              {"dq", dq},
+              {"tau", tau},
+              {"B", mat(B)},
+              {"C", mat(C)},
+              {"G", {G[0], G[1]}},
+              {"ddq", {ddq[0], ddq[1]}},
+              {"energy", arm.energy(qv, dqv)}});
+  return kExitOk;
+}
+
+int command_simulate(const std::string& scenario_path, const std::vector<std::string>& sets,
+                     const std::string& out, bool figures) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario scenario = load(scenario_path, sets);
+  check_output_directory(out);
+  const std::string python = figures ? find_plotting_python() : "";
+  ControllerSet set;
+  try {
+    set = design_controllers(scenario);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("cannot design the controllers: ") + e.what());
+  }
+
+  // Every controller on the same plant and the same random draws (run 0 of the sweep seed).
+  const ClosedLoop loop(scenario, scenario.sweep.seed, 0);
+  nlohmann::json controllers = nlohmann::json::object();
+  std::vector<std::pair<std::string, std::string>> csv_files;
+  for (const auto& prototype : set.prototypes) {
+    auto controller = prototype->clone();
+    Trajectory trajectory;
+    loop.run(*controller, trajectory);
+    const MetricValues metrics = compute_metrics(trajectory, scenario.simulation);
+    controllers[controller->name()] = metrics_to_json(metrics, trajectory);
+    csv_files.emplace_back(controller->name(), trajectory_to_csv(trajectory));
+  }
+
+  make_directories(out);
+  for (const auto& [name, csv] : csv_files) {
+    make_directories((fs::path(out) / name).string());
+    write_file_atomically((fs::path(out) / name / "trajectory.csv").string(), csv);
+  }
+  const nlohmann::json metrics = {{"scenario", scenario_to_json(scenario)},
+                                  {"controllers", controllers},
+                                  {"version", SMCBENCH_VERSION}};
+  write_file_atomically((fs::path(out) / "metrics.json").string(), metrics.dump(2) + "\n");
+  if (figures) {
+    const std::string script = (data_dir() / "reports" / "plot_simulation.py").string();
+    if (run_process({python, script, out}, false) != 0) {
+      throw std::runtime_error("the figure script " + script + " failed");
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "simulate: %s, %zu controllers, %d steps -> %s (%.2f s)\n",
+               scenario.name.c_str(), set.prototypes.size(), scenario.steps(), out.c_str(),
+               seconds);
+  for (const auto& [name, m] : controllers.items()) {
+    std::fprintf(stderr, "  %-16s %-8s rmse_q1 %.3g rad  rmse_q2 %.3g rad\n", name.c_str(),
+                 m["status"].get<std::string>().c_str(),
+                 m["rmse_q1"].is_null() ? NAN : m["rmse_q1"].get<double>(),
+                 m["rmse_q2"].is_null() ? NAN : m["rmse_q2"].get<double>());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"smcbench: benchmark and Monte Carlo robustness suite for sliding-mode control "
+               "of a 2-link arm"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(SMCBENCH_VERSION) + " (" +
+                                        SMCBENCH_GIT_REVISION + ")");
+
+  std::string scenario_path, out;
+  std::vector<std::string> sets;
+  bool no_figures = false;
+
+  auto* simulate = app.add_subcommand("simulate", "one run of every controller of a scenario");
+  simulate->add_option("scenario", scenario_path, "scenario YAML file")->required();
+  simulate->add_option("--out", out, "output directory")->required();
+  simulate->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
+  simulate->add_flag("--no-figures", no_figures, "skip the PNG figures");
+
+  std::vector<double> q{1.0, 1.5}, dq{0.0, 0.0}, tau{0.0, 0.0};
+  bool plant = false;
+  auto* model = app.add_subcommand("model", "print B, C, G and q̈ of the arm at one state (JSON)");
+  model->add_option("scenario", scenario_path, "scenario YAML file (defaults if omitted)");
+  model->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
+  model->add_option("--q", q, "joint positions [rad]")->expected(2);
+  model->add_option("--dq", dq, "joint velocities [rad/s]")->expected(2);
+  model->add_option("--tau", tau, "joint torques [N·m]")->expected(2);
+  model->add_flag("--plant", plant, "use the plant (model + overrides) instead of the model");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures);
+    if (*model) return command_model(scenario_path, sets, q, dq, tau, plant);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "smcbench: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "smcbench: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "smcbench: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,58 @@
+#include "smcbench/control/controller.hpp"
+
+#include <Eigen/LU>
+
+#include "smcbench/control/switching.hpp"
+
+namespace smcbench {
+
+Matrix24 surface_matrix(const Pair& lambda) {
+  Matrix24 D = Matrix24::Zero();
+  D(0, 0) = lambda[0];
+  D(1, 1) = lambda[1];
+  D(0, 2) = 1.0;
+  D(1, 3) = 1.0;
+  return D;
+}
+
+std::vector<SurfaceStep> build_surface_steps(const ErrorModel& model, const Pair& lambda) {
+  const Matrix24 D = surface_matrix(lambda);
+  std::vector<SurfaceStep> steps(model.steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    steps[k].DGd = D * model.steps[k].Gd;
+    steps[k].DHd = D * model.steps[k].Hd;
+    steps[k].DHd_inv = steps[k].DHd.inverse();
+  }
+  return steps;
+}
+
+SlidingModeController::SlidingModeController(ControllerConfig config,
+                                             std::shared_ptr<const ErrorModel> error_model,
+                                             std::shared_ptr<const std::vector<SurfaceStep>> surface)
+    : Controller(std::move(config), std::move(error_model)), surface_(std::move(surface)) {
+  lambda_ << config_.surface_lambda[0], config_.surface_lambda[1];
+  gain_ << config_.switching_gain[0], config_.switching_gain[1];
+}
+
+void SlidingModeController::reset() {
+  x_prev_.setZero();
+  u_prev_.setZero();
+  sigma_.setZero();
+}
+
+Eigen::Vector2d SlidingModeController::estimate_disturbance(int k, const Eigen::Vector4d& x,
+                                                            const Eigen::Vector2d& Dx) {
+  Eigen::Vector2d Dd = Eigen::Vector2d::Zero();
+  if (config_.disturbance_estimate && k > 0) {
+    const SurfaceStep& prev = (*surface_)[static_cast<std::size_t>(k - 1)];
+    Dd = Dx - prev.DGd * x_prev_ - prev.DHd * u_prev_;  // seed eq. (39), delayed
+  }
+  x_prev_ = x;
+  return Dd;
+}
+
+Eigen::Vector2d SlidingModeController::switching_term(const Eigen::Vector2d& sigma) const {
+  return gain_.cwiseProduct(switching(sigma, config_.switching, config_.boundary_layer));
+}
+
+}  // namespace smcbench

@@ -1,0 +1,102 @@
+#include "smcbench/control/osmc.hpp"
+
+#include "smcbench/control/dare.hpp"
+
+namespace smcbench {
+
+std::vector<Matrix24> osmc_gains(const ErrorModel& model, const ControllerConfig& config) {
+  const Eigen::Matrix4d Q = Eigen::Vector4d(config.Q[0], config.Q[1], config.Q[2], config.Q[3])
+                                .asDiagonal();
+  const Eigen::Matrix2d R = Eigen::Vector2d(config.R[0], config.R[1]).asDiagonal();
+  const std::size_t n = model.steps.size();
+  std::vector<Matrix24> E(n);
+  Eigen::Matrix4d P;
+  switch (config.gain_schedule) {
+    case GainSchedule::kPerStep:
+      for (std::size_t k = 0; k < n; ++k) {
+        const ErrorModelStep& s = model.steps[k];
+        solve_dare_4x2(s.Gd, s.Hd, Q, R, P);  // eq. (35) at step k
+        E[k] = lqr_gain(s.Gd, s.Hd, R, P);    // eq. (34)
+      }
+      break;
+    case GainSchedule::kFixedFinal: {
+      solve_dare_4x2(model.Gd_final, model.Hd_final, Q, R, P);
+      const Matrix24 E_final = lqr_gain(model.Gd_final, model.Hd_final, R, P);
+      std::fill(E.begin(), E.end(), E_final);
+      break;
+    }
+    case GainSchedule::kFiniteHorizon: {
+      std::vector<Eigen::Matrix4d> Gd(n);
+      std::vector<Matrix42> Hd(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        Gd[k] = model.steps[k].Gd;
+        Hd[k] = model.steps[k].Hd;
+      }
+      solve_dare_4x2(Gd.back(), Hd.back(), Q, R, P);  // terminal P_N
+      E = finite_horizon_gains(Gd, Hd, Q, R, P);      // eq. (33–34) with P(k+1)
+      break;
+    }
+  }
+  return E;
+}
+
+std::shared_ptr<const OsmcSchedule> Osmc::make_schedule(const ErrorModel& model,
+                                                        const ControllerConfig& config,
+                                                        std::vector<Matrix24> gains) {
+  auto schedule = std::make_shared<OsmcSchedule>();
+  schedule->surface = build_surface_steps(model, config.surface_lambda);
+  schedule->E = std::move(gains);
+  const Matrix24 D = surface_matrix(config.surface_lambda);
+  schedule->M.resize(model.steps.size());
+  for (std::size_t k = 0; k < model.steps.size(); ++k) {
+    const ErrorModelStep& s = model.steps[k];
+    schedule->M[k] = D * (s.Gd - s.Hd * schedule->E[k] - Eigen::Matrix4d::Identity());  // eq. (26)
+  }
+  return schedule;
+}
+
+Osmc::Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model)
+    : Osmc(config, error_model, osmc_gains(*error_model, config)) {}
+
+Osmc::Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+           std::vector<Matrix24> gains)
+    : Osmc(config, error_model, make_schedule(*error_model, config, std::move(gains))) {}
+
+Osmc::Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+           std::shared_ptr<const OsmcSchedule> schedule)
+    // The surface steps live inside the schedule; the base class shares them by aliasing.
+    : SlidingModeController(config, std::move(error_model),
+                            std::shared_ptr<const std::vector<SurfaceStep>>(schedule,
+                                                                             &schedule->surface)),
+      schedule_(std::move(schedule)) {}
+
+std::unique_ptr<Controller> Osmc::clone() const {
+  auto copy = std::make_unique<Osmc>(*this);
+  copy->reset();
+  return copy;
+}
+
+void Osmc::reset() {
+  SlidingModeController::reset();
+  h_.setZero();
+  Dx0_.setZero();
+}
+
+Eigen::Vector2d Osmc::compute(int k, const Eigen::Vector4d& x) {
+  const std::size_t i = static_cast<std::size_t>(k);
+  const SurfaceStep& s = schedule_->surface[i];
+  const Eigen::Vector2d Dx = apply_surface(lambda_, x);
+  if (k == 0) {
+    Dx0_ = Dx;
+  } else {
+    h_ -= schedule_->M[i - 1] * x_prev_;  // eq. (26), before x_prev_ moves on
+  }
+  const Eigen::Vector2d Dd = estimate_disturbance(k, x, Dx);
+  sigma_ = Dx - Dx0_ + h_;  // eq. (25)
+  Eigen::Vector2d u = -schedule_->E[i] * x - switching_term(sigma_);  // eq. (42)
+  if (config_.law == OsmcLaw::kEquivalent) u -= s.DHd_inv * (sigma_ + Dd);  // eq. (38) + (39)
+  u_prev_ = u;
+  return u;
+}
+
+}  // namespace smcbench

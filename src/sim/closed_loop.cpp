@@ -1,0 +1,78 @@
+#include "smcbench/sim/closed_loop.hpp"
+
+#include <cmath>
+
+namespace smcbench {
+
+ClosedLoop::ClosedLoop(const Scenario& scenario, std::uint64_t seed, std::uint64_t run)
+    : plant_(scenario.plant),
+      disturbances_(scenario.disturbances, seed, run),
+      sensor_stream_(seed, run, Stream::kSensorNoise),
+      sensor_noise_(scenario.sensor_noise),
+      torque_limit_(scenario.actuator.torque_limit[0], scenario.actuator.torque_limit[1]),
+      simulation_(scenario.simulation),
+      steps_(scenario.steps()) {
+  const Pair& p = sensor_noise_.position_std;
+  const Pair& v = sensor_noise_.velocity_std;
+  has_sensor_noise_ = p[0] != 0.0 || p[1] != 0.0 || v[0] != 0.0 || v[1] != 0.0;
+  initial_ << scenario.initial.q[0], scenario.initial.q[1], scenario.initial.dq[0],
+      scenario.initial.dq[1];
+}
+
+void ClosedLoop::run(Controller& controller, Trajectory& trajectory) const {
+  const ErrorModel& model = controller.error_model();
+  const double Te = model.sample_time;
+  const double limit = simulation_.divergence_limit;
+  trajectory.samples.resize(static_cast<std::size_t>(steps_) + 1);
+  trajectory.size = 0;
+  trajectory.status = RunStatus::kOk;
+  trajectory.diverged_at = 0.0;
+  controller.reset();
+
+  ArmState y = initial_;
+  for (int k = 0; k <= steps_; ++k) {
+    const ErrorModelStep& step = model.steps[static_cast<std::size_t>(k)];
+    Eigen::Vector4d x;
+    x << step.qd - y.head<2>(), step.dqd - y.tail<2>();
+    Eigen::Vector4d measured = x;
+    if (has_sensor_noise_) {
+      // Lane 2k for positions, 2k + 1 for velocities; noise on q enters x with a minus sign.
+      const auto np = sensor_stream_.normals(2 * static_cast<std::uint64_t>(k));
+      const auto nv = sensor_stream_.normals(2 * static_cast<std::uint64_t>(k) + 1);
+      measured[0] -= sensor_noise_.position_std[0] * np[0];
+      measured[1] -= sensor_noise_.position_std[1] * np[1];
+      measured[2] -= sensor_noise_.velocity_std[0] * nv[0];
+      measured[3] -= sensor_noise_.velocity_std[1] * nv[1];
+    }
+    const Eigen::Vector2d u = controller.compute(k, measured);
+    // τ = τd − u, saturated; the applied u is what the controller is told (SPEC §3).
+    const Eigen::Vector2d tau = (step.tau_d - u).cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
+    const Eigen::Vector2d u_applied = step.tau_d - tau;
+    controller.record_applied(u_applied);
+
+    TrajectorySample& s = trajectory.samples[static_cast<std::size_t>(k)];
+    s.t = step.t;
+    s.q = y.head<2>();
+    s.dq = y.tail<2>();
+    s.qd = step.qd;
+    s.dqd = step.dqd;
+    s.x = x;
+    s.u = u_applied;
+    s.tau = tau;
+    s.sigma = controller.sigma();
+    trajectory.size = k + 1;
+    if (k == steps_) break;
+
+    plant_.advance(y, step.t, Te, simulation_.substeps, tau, disturbances_,
+                   static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(simulation_.substeps));
+    const bool finite = y.allFinite();
+    if (!finite || y.head<2>().cwiseAbs().maxCoeff() > limit ||
+        y.tail<2>().cwiseAbs().maxCoeff() > limit) {
+      trajectory.status = RunStatus::kDiverged;
+      trajectory.diverged_at = (k + 1) * Te;
+      break;
+    }
+  }
+}
+
+}  // namespace smcbench
