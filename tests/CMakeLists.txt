@@ -1,1 +1,51 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# SLICOT (SB02OD) is the independent DARE reference; it is Fortran and needs LAPACK/BLAS.
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+find_package(LAPACK REQUIRED)
+enable_language(Fortran)
+
+function(smcbench_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE smcbench GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${SMCBENCH_WARNING_FLAGS})
+  target_compile_definitions(${name} PRIVATE SMCBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+smcbench_test(model_test model/two_link_arm_test.cpp model/lagrangian_reference_test.cpp)
+smcbench_test(reference_test reference/reference_trajectory_test.cpp)
+smcbench_test(sim_test sim/rk4_test.cpp sim/closed_loop_test.cpp sim/random_stream_test.cpp)
+smcbench_test(control_test control/dare_test.cpp control/slicot_reference.cpp
+              control/controllers_test.cpp control/switching_test.cpp)
+target_link_libraries(control_test PRIVATE ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
+smcbench_test(metrics_test metrics/metrics_test.cpp)
+smcbench_test(scenario_test scenario/scenario_loader_test.cpp)
+
+# The hot paths, compiled again with Eigen's run-time allocation check and assertions on, plus a
+# counting operator new: the per-step control law and the closed loop must not allocate.
+get_target_property(_smcbench_sources smcbench SOURCES)
+list(TRANSFORM _smcbench_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+add_executable(allocation_test control/allocation_test.cpp ${_smcbench_sources})
+target_include_directories(allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
+  SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
+target_compile_options(allocation_test PRIVATE -UNDEBUG)
+gtest_discover_tests(allocation_test DISCOVERY_TIMEOUT 60)
+
+# The command line, end to end.
+add_test(NAME cli.simulate_and_errors
+         COMMAND ${CMAKE_COMMAND} -DSMCBENCH=$<TARGET_FILE:smcbench_cli>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)
+
+# A separate project finds the installed package and links smcbench::smcbench.
+add_test(NAME install.find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)

@@ -82,7 +82,7 @@ Scenario load(const std::string& path, const std::vector<std::string>& sets) {
   return load_scenario_file(path, parse_overrides(sets));
 }
 
-void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
+void print_json(const nlohmann::ordered_json& j) { std::cout << j.dump(2) << "\n"; }
 
 // `smcbench model`: B, C, G and q̈ at one state, for inspection.
 int command_model(const std::string& scenario_path, const std::vector<std::string>& sets,
@@ -96,7 +96,7 @@ int command_model(const std::string& scenario_path, const std::vector<std::strin
   const Eigen::Matrix2d B = arm.inertia(qv), C = arm.coriolis(qv, dqv);
   const Eigen::Vector2d G = arm.gravity(qv), ddq = arm.forward_dynamics(qv, dqv, tv);
   auto mat = [](const Eigen::Matrix2d& M) {
-    return nlohmann::json::array({{M(0, 0), M(0, 1)}, {M(1, 0), M(1, 1)}});
+    return nlohmann::ordered_json::array({{M(0, 0), M(0, 1)}, {M(1, 0), M(1, 1)}});
   };
   print_json({{"q", q},
               {"dq", dq},
@@ -124,7 +124,7 @@ int command_simulate(const std::string& scenario_path, const std::vector<std::st
 
   // Every controller on the same plant and the same random draws (run 0 of the sweep seed).
   const ClosedLoop loop(scenario, scenario.sweep.seed, 0);
-  nlohmann::json controllers = nlohmann::json::object();
+  nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
   std::vector<std::pair<std::string, std::string>> csv_files;
   for (const auto& prototype : set.prototypes) {
     auto controller = prototype->clone();
@@ -140,7 +140,7 @@ int command_simulate(const std::string& scenario_path, const std::vector<std::st
     make_directories((fs::path(out) / name).string());
     write_file_atomically((fs::path(out) / name / "trajectory.csv").string(), csv);
   }
-  const nlohmann::json metrics = {{"scenario", scenario_to_json(scenario)},
+  const nlohmann::ordered_json metrics = {{"scenario", scenario_to_json(scenario)},
                                   {"controllers", controllers},
                                   {"version", SMCBENCH_VERSION}};
   write_file_atomically((fs::path(out) / "metrics.json").string(), metrics.dump(2) + "\n");

@@ -157,13 +157,13 @@ MetricValues compute_metrics(const Trajectory& trajectory, const SimulationConfi
   return m;
 }
 
-nlohmann::json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory) {
-  nlohmann::json j = nlohmann::json::object();
+nlohmann::ordered_json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
   const bool ok = trajectory.status == RunStatus::kOk;
   j["status"] = ok ? "ok" : "diverged";
-  j["diverged_at"] = ok ? nlohmann::json(nullptr) : nlohmann::json(trajectory.diverged_at);
+  j["diverged_at"] = ok ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(trajectory.diverged_at);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
-    j[metric_names()[i]] = std::isnan(metrics[i]) ? nlohmann::json(nullptr) : nlohmann::json(metrics[i]);
+    j[metric_names()[i]] = std::isnan(metrics[i]) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(metrics[i]);
   }
   return j;
 }

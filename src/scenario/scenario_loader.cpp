@@ -291,7 +291,7 @@ class YamlReader final : public FieldVisitor {
     for (const auto& key : frame.order) {
       if (frame.used.count(key) == 0) {
         const std::string p = frame.path.empty() ? key : frame.path + "." + key;
-        locator_.fail(p, "unknown key '" + key + "'" + did_you_mean(key, known_keys_));
+        locator_.fail(p, "unknown key '" + key + "'" + did_you_mean(key, known));
       }
     }
     frames_.pop_back();
@@ -301,7 +301,6 @@ class YamlReader final : public FieldVisitor {
   YAML::Node take(const char* key) {
     Frame& frame = frames_.back();
     frame.used.insert(key);
-    known_keys_.push_back(key);
     const auto it = frame.entries.find(key);
     if (it == frame.entries.end()) return YAML::Node(YAML::NodeType::Undefined);
     return it->second;
@@ -349,7 +348,6 @@ class YamlReader final : public FieldVisitor {
 
   Locator& locator_;
   std::vector<Frame> frames_;
-  std::vector<std::string> known_keys_;
 };
 
 // Applies one override to the YAML tree, creating maps on the way; list indices must exist.
@@ -456,8 +454,17 @@ void check_distribution(const Scenario& s, const ParameterDistribution& d, const
   };
   const Bound bound = field.bound;
   auto admissible = [&](double lo, double hi, const std::string& what) {
-    // The support [lo, hi] must lie inside the field's admissible range.
-    if (!satisfies(lo, bound) || !satisfies(hi, bound)) {
+    // The support [lo, hi] must lie inside the field's admissible range; draws are always
+    // finite, so only the lower end matters for the sign constraints.
+    bool ok = true;
+    switch (bound) {
+      case Bound::kFinite: ok = true; break;
+      case Bound::kPositive:
+      case Bound::kPositiveOrInf: ok = lo > 0.0; break;
+      case Bound::kNonNegative: ok = lo >= 0.0; break;
+    }
+    (void)hi;
+    if (!ok) {
       where.fail(p, what + " reaches values outside the admissible range of " + d.path + " (" +
                         describe(bound) + "); bound it with min/max or narrow it");
     }
@@ -582,11 +589,11 @@ void validate(const Scenario& s, const Locator& where) {
 
 class JsonWriter final : public FieldVisitor {
  public:
-  explicit JsonWriter(nlohmann::json& root) { stack_.push_back(&root); }
+  explicit JsonWriter(nlohmann::ordered_json& root) { stack_.push_back(&root); }
   bool filling() const override { return false; }
   void real(const char* key, double& value, Bound) override { top()[key] = number(value); }
   void reals(const char* key, double* values, int n, Bound) override {
-    nlohmann::json array = nlohmann::json::array();
+    nlohmann::ordered_json array = nlohmann::ordered_json::array();
     for (int i = 0; i < n; ++i) array.push_back(number(values[i]));
     top()[key] = array;
   }
@@ -599,31 +606,31 @@ class JsonWriter final : public FieldVisitor {
     top()[key] = names[static_cast<std::size_t>(index)];
   }
   void section(const char* key, const std::function<void()>& body) override {
-    nlohmann::json& child = top()[key] = nlohmann::json::object();
+    nlohmann::ordered_json& child = top()[key] = nlohmann::ordered_json::object();
     stack_.push_back(&child);
     body();
     stack_.pop_back();
   }
   void list(const char* key, std::size_t size, const std::function<void(std::size_t)>&,
             const std::function<void(std::size_t)>& element) override {
-    nlohmann::json& array = top()[key] = nlohmann::json::array();
+    nlohmann::ordered_json& array = top()[key] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < size; ++i) {
-      array.push_back(nlohmann::json::object());
+      array.push_back(nlohmann::ordered_json::object());
       stack_.push_back(&array.back());
       element(i);
       stack_.pop_back();
     }
   }
   void parameters(const char* key, std::vector<ParameterDistribution>& parameters) override {
-    nlohmann::json& map = top()[key] = nlohmann::json::object();
+    nlohmann::ordered_json& map = top()[key] = nlohmann::ordered_json::object();
     for (const auto& d : parameters) {
-      nlohmann::json spec = {{"dist", distribution_names()[static_cast<int>(d.dist)]}};
+      nlohmann::ordered_json spec = {{"dist", distribution_names()[static_cast<int>(d.dist)]}};
       const std::pair<const char*, const std::vector<double>*> numeric[] = {
           {"low", &d.low},   {"high", &d.high},     {"rel", &d.rel},
           {"mean", &d.mean}, {"std", &d.std},       {"min", &d.min},
           {"max", &d.max},   {"median", &d.median}, {"sigma", &d.sigma}};
       for (const auto& [name, v] : numeric) {
-        if (!v->empty()) spec[name] = v->size() == 1 ? nlohmann::json((*v)[0]) : nlohmann::json(*v);
+        if (!v->empty()) spec[name] = v->size() == 1 ? nlohmann::ordered_json((*v)[0]) : nlohmann::ordered_json(*v);
       }
       if (!d.values.empty()) spec["values"] = d.values;
       map[d.path] = spec;
@@ -631,13 +638,13 @@ class JsonWriter final : public FieldVisitor {
   }
 
  private:
-  static nlohmann::json number(double v) {
+  static nlohmann::ordered_json number(double v) {
     if (std::isfinite(v)) return v;
     if (std::isnan(v)) return "nan";
     return v > 0 ? "inf" : "-inf";
   }
-  nlohmann::json& top() { return *stack_.back(); }
-  std::vector<nlohmann::json*> stack_;
+  nlohmann::ordered_json& top() { return *stack_.back(); }
+  std::vector<nlohmann::ordered_json*> stack_;
 };
 
 }  // namespace
@@ -703,8 +710,8 @@ void validate_scenario(const Scenario& scenario, const std::string& context) {
   });
 }
 
-nlohmann::json scenario_to_json(const Scenario& scenario) {
-  nlohmann::json root = nlohmann::json::object();
+nlohmann::ordered_json scenario_to_json(const Scenario& scenario) {
+  nlohmann::ordered_json root = nlohmann::ordered_json::object();
   Scenario copy = scenario;
   JsonWriter writer(root);
   visit_scenario(writer, copy);

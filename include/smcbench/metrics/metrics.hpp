@@ -37,7 +37,7 @@ std::size_t metric_index(const std::string& name);
 MetricValues compute_metrics(const Trajectory& trajectory, const SimulationConfig& simulation);
 
 /// {"status": "ok"|"diverged", "diverged_at": s|null, <metric>: value|null …}.
-nlohmann::json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory);
+nlohmann::ordered_json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory);
 
 // Building blocks on a strided series (exposed for tests on synthetic signals).
 struct Series {

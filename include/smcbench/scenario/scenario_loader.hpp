@@ -42,6 +42,6 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source,
 void validate_scenario(const Scenario& scenario, const std::string& context);
 
 /// The resolved scenario, every default filled in, as JSON (non-finite numbers as "inf"/"-inf").
-nlohmann::json scenario_to_json(const Scenario& scenario);
+nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 
 }  // namespace smcbench

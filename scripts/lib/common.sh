@@ -1,0 +1,52 @@
+# Shared by scripts/test and scripts/nightly: Debian packages and the build.
+# shellcheck shell=bash
+
+SMCBENCH_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+
+# Installs the Debian packages given as arguments when some are missing. As root: apt-get update
+# once, then apt-get install -y. Otherwise: prints the exact command to run and exits 2.
+ensure_packages() {
+  local missing=() pkg
+  for pkg in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$pkg")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "smcbench: missing Debian packages. Install them with:" >&2
+    echo "  sudo apt-get install -y ${missing[*]}" >&2
+    exit 2
+  fi
+  echo "smcbench: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  if ! apt-get update -qq >/tmp/smcbench-apt.log 2>&1 ||
+     ! apt-get install -y -qq --no-install-recommends "${missing[@]}" >>/tmp/smcbench-apt.log 2>&1; then
+    echo "smcbench: apt-get failed; see /tmp/smcbench-apt.log" >&2
+    tail -n 20 /tmp/smcbench-apt.log >&2
+    exit 2
+  fi
+}
+
+# What building the library and the CLI needs.
+BUILD_PACKAGES=(cmake make g++ libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+                librandom123-dev)
+# Figures (matplotlib from Debian, run with /usr/bin/python3).
+FIGURE_PACKAGES=(python3 python3-matplotlib python3-numpy)
+# The test suite: GoogleTest, and SLICOT (Fortran, with LAPACK/BLAS) as the independent DARE
+# reference; Google Benchmark for the benchmark target.
+TEST_PACKAGES=(libgtest-dev libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortran)
+
+# configure_and_build PRESET [cmake -D options…]: quiet unless something fails.
+configure_and_build() {
+  local preset=$1
+  shift
+  local log="$SMCBENCH_ROOT/build/$preset-build.log"
+  mkdir -p "$SMCBENCH_ROOT/build"
+  if ! (cd "$SMCBENCH_ROOT" && cmake --preset "$preset" "$@" >"$log" 2>&1 &&
+        cmake --build --preset "$preset" >>"$log" 2>&1); then
+    echo "smcbench: the $preset build failed; the end of $log:" >&2
+    tail -n 40 "$log" >&2
+    exit 1
+  fi
+}

@@ -1,0 +1,110 @@
+// The per-step control laws and the whole closed loop allocate nothing (STYLE habit 3): Eigen's
+// run-time check (EIGEN_RUNTIME_NO_MALLOC, assertions on in this target) plus a count of every
+// operator new while the hot path runs.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "smcbench/control/controller_set.hpp"
+#include "smcbench/scenario/scenario_schema.hpp"
+#include "smcbench/sim/closed_loop.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load()) ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace smcbench {
+namespace {
+
+class NoAllocation {
+ public:
+  NoAllocation() {
+    g_allocations = 0;
+    Eigen::internal::set_is_malloc_allowed(false);
+    g_counting = true;
+  }
+  ~NoAllocation() {
+    g_counting = false;
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  long count() const { return g_allocations.load(); }
+};
+
+Scenario every_controller() {
+  Scenario s;
+  s.controllers = default_controllers();
+  ControllerConfig sat = default_controller("csmc");
+  sat.name = "csmc_sat";
+  sat.switching = SwitchingFunction::kSat;
+  sat.switching_gain = {1, 1};
+  ControllerConfig eq42 = default_controller("osmc");
+  eq42.name = "osmc_eq42";
+  eq42.law = OsmcLaw::kSeedEq42;
+  eq42.switching_gain = {30, 30};
+  eq42.gain_schedule = GainSchedule::kFiniteHorizon;
+  s.controllers.push_back(sat);
+  s.controllers.push_back(eq42);
+  DisturbanceConfig sine;
+  sine.amplitude = {2.0, 1.5};
+  DisturbanceConfig noise;
+  noise.type = DisturbanceType::kWhiteNoise;
+  noise.std = {0.1, 0.1};
+  s.disturbances = {sine, noise};
+  s.sensor_noise.position_std = {1e-4, 1e-4};
+  s.actuator.torque_limit = {200.0, 200.0};
+  return s;
+}
+
+TEST(Allocation, PerStepControlLawsAllocateNothing) {
+  const Scenario s = every_controller();
+  const ControllerSet set = design_controllers(s);
+  for (const auto& proto : set.prototypes) {
+    auto c = proto->clone();
+    c->reset();
+    Eigen::Vector4d x(0.1, -0.2, 0.05, 0.3);
+    long count = 0;
+    {
+      NoAllocation guard;
+      for (int k = 0; k <= s.steps(); ++k) {
+        const Eigen::Vector2d u = c->compute(k, x);
+        c->record_applied(u);
+        x *= 0.99;
+      }
+      count = guard.count();
+    }
+    EXPECT_EQ(count, 0) << c->name();
+  }
+}
+
+TEST(Allocation, TheClosedLoopAllocatesNothingOnceTheTrajectoryIsSized) {
+  const Scenario s = every_controller();
+  const ControllerSet set = design_controllers(s);
+  const ClosedLoop loop(s, 5, 3);
+  for (const auto& proto : set.prototypes) {
+    auto c = proto->clone();
+    Trajectory traj;
+    loop.run(*c, traj);  // sizes the trajectory
+    long count = 0;
+    {
+      NoAllocation guard;
+      loop.run(*c, traj);
+      count = guard.count();
+    }
+    EXPECT_EQ(count, 0) << c->name();
+    EXPECT_EQ(traj.status, RunStatus::kOk);
+  }
+}
+
+}  // namespace
+}  // namespace smcbench

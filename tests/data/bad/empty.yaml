@@ -1,0 +1,1 @@
+# expect: bad/empty.yaml: the scenario file is empty

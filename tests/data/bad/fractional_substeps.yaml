@@ -1,0 +1,2 @@
+# expect: bad/fractional_substeps.yaml:2: simulation.substeps: expected an integer
+simulation: {substeps: 2.5}

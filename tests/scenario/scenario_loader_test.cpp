@@ -1,0 +1,130 @@
+// Scenario files (SPEC §7): defaults, overrides, and one test per kind of bad input
+// (tests/data/bad/*.yaml, each starting with "# expect: <the message it must give>").
+#include "smcbench/scenario/scenario_loader.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "smcbench/scenario/scenario_schema.hpp"
+
+namespace smcbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ScenarioLoader, AnEmptyMapGivesEverySpecDefault) {
+  const Scenario s = load_scenario_text("name: x", "t.yaml");
+  EXPECT_EQ(s.model.m2, 1.5);
+  EXPECT_EQ(s.model.J1, 5.0);
+  EXPECT_EQ(s.plant.m2, 1.5);
+  EXPECT_EQ(s.simulation.sample_time, 0.05);
+  EXPECT_EQ(s.simulation.substeps, 50);
+  EXPECT_EQ(s.steps(), 200);
+  EXPECT_TRUE(std::isinf(s.actuator.torque_limit[0]));
+  ASSERT_EQ(s.controllers.size(), 2u);
+  EXPECT_EQ(s.controllers[0].type, "csmc");
+  EXPECT_EQ(s.controllers[0].surface_lambda[0], 5.0);
+  EXPECT_EQ(s.controllers[1].type, "osmc");
+  EXPECT_EQ(s.controllers[1].surface_lambda[0], 0.0);
+  EXPECT_EQ(s.controllers[1].Q[3], 60.0);
+  EXPECT_EQ(s.controllers[1].R[1], 0.5);
+  EXPECT_EQ(s.sweep.seed, 20261213ULL);
+}
+
+TEST(ScenarioLoader, ThePlantIsTheModelPlusOverrides) {
+  const Scenario s = load_scenario_text("model: {m1: 0.7, J2: 3}\nplant: {m2: 1.8, viscous: [0.1, 0.2]}", "t.yaml");
+  EXPECT_EQ(s.plant.m1, 0.7);
+  EXPECT_EQ(s.plant.J2, 3.0);
+  EXPECT_EQ(s.plant.m2, 1.8);
+  EXPECT_EQ(s.model.m2, 1.5);
+  EXPECT_EQ(s.plant.viscous[1], 0.2);
+}
+
+TEST(ScenarioLoader, SetOverridesAnyFieldIncludingDefaultedControllers) {
+  const Scenario s = load_scenario_text(
+      "name: x", "t.yaml",
+      {parse_override("plant.m2=1.8"), parse_override("controllers.1.switching_gain=[30, 30]"),
+       parse_override("controllers.1.law=seed_eq42"), parse_override("model.variant=seed_literal")});
+  EXPECT_EQ(s.plant.m2, 1.8);
+  EXPECT_EQ(s.controllers[1].switching_gain[1], 30.0);
+  EXPECT_EQ(s.controllers[1].law, OsmcLaw::kSeedEq42);
+  EXPECT_EQ(s.model.variant, ModelVariant::kSeedLiteral);
+  EXPECT_EQ(s.controllers[0].name, "csmc");
+}
+
+TEST(ScenarioLoader, SetErrorsNameTheOverride) {
+  try {
+    load_scenario_text("name: x", "t.yaml", {parse_override("plant.m2=-1")});
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set plant.m2=-1: plant.m2: expected a finite number > 0"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_override("plant.m2"), ScenarioError);
+  EXPECT_THROW(load_scenario_text("name: x", "t.yaml", {parse_override("controllers.5.switching=sat")}), ScenarioError);
+  EXPECT_THROW(load_scenario_text("name: x", "t.yaml", {parse_override("plant.mass=2")}), ScenarioError);
+}
+
+TEST(ScenarioLoader, SweepParametersAreParsedWithScalarsOrVectors) {
+  const Scenario s = load_scenario_text(R"(
+disturbances:
+  - {type: sinusoid, amplitude: [2.0, 1.5], frequency: [1.0, 1.0], phase: [0.0, 1.5707963]}
+sweep:
+  runs: 10
+  parameters:
+    plant.m2: {dist: uniform, low: 1.2, high: 1.8}
+    plant.J1: {dist: uniform, rel: 0.3}
+    plant.m1: {dist: normal, mean: 0.5, std: 0.05, min: 0.1}
+    disturbances.0.amplitude: {dist: lognormal, median: [2.0, 1.5], sigma: 0.5}
+    plant.viscous: {dist: grid, values: [[0, 0], [0.5, 0.5]]}
+)", "t.yaml");
+  ASSERT_EQ(s.sweep.parameters.size(), 5u);
+  EXPECT_EQ(s.sweep.parameters[0].path, "plant.m2");
+  EXPECT_EQ(s.sweep.parameters[3].median.size(), 2u);
+  EXPECT_EQ(s.sweep.parameters[4].values[1][0], 0.5);
+}
+
+TEST(ScenarioLoader, ResolvedJsonHasEveryDefault) {
+  const nlohmann::ordered_json j = scenario_to_json(load_scenario_text("name: x", "t.yaml"));
+  EXPECT_EQ(j["model"]["m2"], 1.5);
+  EXPECT_EQ(j["actuator"]["torque_limit"][0], "inf");
+  EXPECT_EQ(j["controllers"][1]["gain_schedule"], "per_step");
+  EXPECT_EQ(j["simulation"]["substeps"], 50);
+}
+
+TEST(ScenarioLoader, ShippedScenariosLoad) {
+  for (const auto& entry : fs::directory_iterator(fs::path(SMCBENCH_SOURCE_DIR) / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(load_scenario_file(entry.path().string()));
+  }
+}
+
+TEST(ScenarioLoader, EveryBadFileGivesItsExpectedMessage) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(SMCBENCH_SOURCE_DIR) / "tests/data/bad")) {
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string marker = "# expect: ";
+    ASSERT_EQ(first.rfind(marker, 0), 0u) << entry.path();
+    const std::string expected = first.substr(marker.size());
+    const std::string name = "bad/" + entry.path().filename().string();
+    std::ostringstream text;
+    text << std::ifstream(entry.path()).rdbuf();
+    try {
+      load_scenario_text(text.str(), name);
+      ADD_FAILURE() << name << ": loaded without error";
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << name << "\n  expected: " << expected << "\n  got:      " << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+}
+
+}  // namespace
+}  // namespace smcbench

@@ -1,0 +1,151 @@
+// The closed loop (SPEC §5): disturbances reach the plant, runs are reproducible, divergence is a
+// recorded result, the actuator limit holds.
+#include "smcbench/sim/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include "smcbench/control/controller_set.hpp"
+#include "smcbench/scenario/scenario_schema.hpp"
+
+namespace smcbench {
+namespace {
+
+std::vector<Trajectory> run_all(const Scenario& s, std::uint64_t run = 0) {
+  const ControllerSet set = design_controllers(s);
+  const ClosedLoop loop(s, s.sweep.seed, run);
+  std::vector<Trajectory> out;
+  for (const auto& p : set.prototypes) {
+    auto c = p->clone();
+    out.emplace_back();
+    loop.run(*c, out.back());
+  }
+  return out;
+}
+
+bool bitwise_equal(const Trajectory& a, const Trajectory& b) {
+  if (a.size != b.size || a.status != b.status) return false;
+  for (int k = 0; k < a.size; ++k) {
+    const auto& x = a.samples[static_cast<std::size_t>(k)];
+    const auto& y = b.samples[static_cast<std::size_t>(k)];
+    if (x.q != y.q || x.dq != y.dq || x.tau != y.tau || x.u != y.u || x.sigma != y.sigma) return false;
+  }
+  return true;
+}
+
+Scenario nominal() {
+  Scenario s;
+  s.controllers = default_controllers();
+  return s;
+}
+
+TEST(ClosedLoop, ZeroDisturbanceReproducesTheUndisturbedRunBitForBit) {
+  const auto clean = run_all(nominal());
+  Scenario zero = nominal();
+  for (DisturbanceType type : {DisturbanceType::kConstant, DisturbanceType::kStep,
+                               DisturbanceType::kSinusoid, DisturbanceType::kWhiteNoise,
+                               DisturbanceType::kImpulse}) {
+    DisturbanceConfig d;
+    d.type = type;
+    d.time = 1.0;
+    d.duration = 0.5;
+    zero.disturbances.push_back(d);  // every value, amplitude and std is zero
+  }
+  const auto disturbed = run_all(zero);
+  for (std::size_t i = 0; i < clean.size(); ++i) EXPECT_TRUE(bitwise_equal(clean[i], disturbed[i]));
+}
+
+TEST(ClosedLoop, EveryDisturbanceTypeMovesThePlantButNotTheControllersModel) {
+  const auto clean = run_all(nominal());
+  const ControllerSet clean_set = design_controllers(nominal());
+  std::vector<DisturbanceConfig> cases(5);
+  cases[0].type = DisturbanceType::kConstant;
+  cases[0].value = {3.0, -2.0};
+  cases[1].type = DisturbanceType::kStep;
+  cases[1].time = 2.0;
+  cases[1].value = {5.0, 1.0};
+  cases[2].type = DisturbanceType::kSinusoid;
+  cases[2].amplitude = {2.0, 1.5};
+  cases[2].phase = {0.0, M_PI / 2};
+  cases[3].type = DisturbanceType::kWhiteNoise;
+  cases[3].std = {1.0, 1.0};
+  cases[4].type = DisturbanceType::kImpulse;
+  cases[4].time = 3.0;
+  cases[4].duration = 0.1;
+  cases[4].value = {20.0, -20.0};
+  for (const auto& d : cases) {
+    Scenario s = nominal();
+    s.disturbances = {d};
+    const auto disturbed = run_all(s);
+    const ControllerSet set = design_controllers(s);
+    for (std::size_t i = 0; i < clean.size(); ++i) {
+      SCOPED_TRACE(disturbance_type_names()[static_cast<int>(d.type)]);
+      EXPECT_FALSE(bitwise_equal(clean[i], disturbed[i]));
+      // The first command is identical (same x(0), same model): only the plant saw it.
+      EXPECT_EQ(clean[i].samples[0].tau, disturbed[i].samples[0].tau);
+      EXPECT_EQ(set.error_model->steps[50].tau_d, clean_set.error_model->steps[50].tau_d);
+      EXPECT_EQ(set.error_model->steps[50].Gd, clean_set.error_model->steps[50].Gd);
+    }
+  }
+}
+
+TEST(ClosedLoop, StepAndImpulseActOnlyFromTheirStartTime) {
+  const auto clean = run_all(nominal());
+  Scenario s = nominal();
+  DisturbanceConfig d;
+  d.type = DisturbanceType::kStep;
+  d.time = 2.0;
+  d.value = {5.0, 5.0};
+  s.disturbances = {d};
+  const auto stepped = run_all(s);
+  for (int k = 0; k <= 40; ++k) {  // t ≤ 2 s: identical
+    EXPECT_EQ(clean[0].samples[static_cast<std::size_t>(k)].q, stepped[0].samples[static_cast<std::size_t>(k)].q);
+  }
+  EXPECT_NE(clean[0].samples[41].q, stepped[0].samples[41].q);
+}
+
+TEST(ClosedLoop, RandomDrawsDependOnlyOnSeedAndRun) {
+  Scenario s = nominal();
+  DisturbanceConfig d;
+  d.type = DisturbanceType::kWhiteNoise;
+  d.std = {0.5, 0.5};
+  s.disturbances = {d};
+  s.sensor_noise.position_std = {1e-3, 1e-3};
+  EXPECT_TRUE(bitwise_equal(run_all(s, 3)[1], run_all(s, 3)[1]));
+  EXPECT_FALSE(bitwise_equal(run_all(s, 3)[1], run_all(s, 4)[1]));
+}
+
+TEST(ClosedLoop, TheActuatorLimitHoldsAndTheControllerIsToldTheAppliedInput) {
+  Scenario s = nominal();
+  s.actuator.torque_limit = {15.0, 8.0};
+  const auto runs = run_all(s);
+  for (const auto& t : runs) {
+    bool saturated = false;
+    for (int k = 0; k < t.size; ++k) {
+      const auto& x = t.samples[static_cast<std::size_t>(k)];
+      EXPECT_LE(std::abs(x.tau[0]), 15.0);
+      EXPECT_LE(std::abs(x.tau[1]), 8.0);
+      saturated = saturated || std::abs(x.tau[0]) == 15.0;
+    }
+    EXPECT_TRUE(saturated);
+  }
+}
+
+TEST(ClosedLoop, DivergenceIsARecordedResult) {
+  Scenario s = nominal();
+  s.plant.J1 = 0.05;  // the controllers believe 5 kg·m²: their gains are 100× too high
+  s.plant.J2 = 0.05;
+  const auto runs = run_all(s);
+  bool any = false;
+  for (const auto& t : runs) {
+    if (t.status == RunStatus::kDiverged) {
+      any = true;
+      EXPECT_GT(t.diverged_at, 0.0);
+      EXPECT_LT(t.size, 201);
+      EXPECT_NEAR(t.diverged_at, t.samples[static_cast<std::size_t>(t.size - 1)].t + 0.05, 1e-12);
+    }
+  }
+  EXPECT_TRUE(any);
+}
+
+}  // namespace
+}  // namespace smcbench
