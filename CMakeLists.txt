@@ -63,6 +63,9 @@ add_library(smcbench
   src/sim/plant.cpp
   src/sim/closed_loop.cpp
   src/metrics/metrics.cpp
+  src/sweep/parameter_sampler.cpp
+  src/sweep/sweep_runner.cpp
+  src/sweep/statistics.cpp
   src/sim/trajectory.cpp
 )
 add_library(smcbench::smcbench ALIAS smcbench)
@@ -72,7 +75,7 @@ target_include_directories(smcbench PUBLIC
 target_include_directories(smcbench PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(smcbench
   PUBLIC Eigen3::Eigen
-  PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+  PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp OpenMP::OpenMP_CXX)
 target_compile_options(smcbench PRIVATE ${SMCBENCH_WARNING_FLAGS})
 target_compile_definitions(smcbench PRIVATE
   SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")

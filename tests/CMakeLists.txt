@@ -23,6 +23,7 @@ smcbench_test(control_test control/dare_test.cpp control/slicot_reference.cpp
 target_link_libraries(control_test PRIVATE ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES} gfortran)
 smcbench_test(metrics_test metrics/metrics_test.cpp)
 smcbench_test(scenario_test scenario/scenario_loader_test.cpp)
+smcbench_test(sweep_test sweep/sweep_test.cpp)
 
 # The hot paths, compiled again with Eigen's run-time allocation check and assertions on, plus a
 # counting operator new: the per-step control law and the closed loop must not allocate.
@@ -30,7 +31,7 @@ get_target_property(_smcbench_sources smcbench SOURCES)
 list(TRANSFORM _smcbench_sources PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(allocation_test control/allocation_test.cpp ${_smcbench_sources})
 target_include_directories(allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX GTest::gtest_main)
 target_compile_definitions(allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
 target_compile_options(allocation_test PRIVATE -UNDEBUG)

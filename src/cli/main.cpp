@@ -20,6 +20,9 @@
 #include "smcbench/model/two_link_arm.hpp"
 #include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sim/closed_loop.hpp"
+#include "smcbench/sweep/parameter_sampler.hpp"
+#include "smcbench/sweep/statistics.hpp"
+#include "smcbench/sweep/sweep_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace smcbench;
@@ -164,6 +167,68 @@ int command_simulate(const std::string& scenario_path, const std::vector<std::st
   return kExitOk;
 }
 
+int command_sweep(const std::string& scenario_path, std::vector<std::string> sets,
+                  const std::string& out, long long runs, long long seed, int threads,
+                  bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (runs >= 0) sets.push_back("sweep.runs=" + std::to_string(runs));
+  if (seed >= 0) sets.push_back("sweep.seed=" + std::to_string(seed));
+  const Scenario scenario = load(scenario_path, sets);
+  check_output_directory(out);
+  if (threads < 1) throw UsageError("--threads must be at least 1");
+  try {
+    ParameterSampler check(scenario);
+    (void)check;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(scenario_path + ": " + e.what());
+  }
+  try {
+    design_controllers(scenario);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("cannot design the controllers: ") + e.what());
+  }
+
+  SweepOptions options;
+  options.threads = threads;
+  const bool show = progress || ::isatty(STDERR_FILENO);
+  if (show) {
+    options.progress = [start, last = std::make_shared<double>(-1.0)](std::int64_t done,
+                                                                      std::int64_t total) {
+      const double t =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (done != total && t - *last < 0.5) return;
+      *last = t;
+      const double rate = done / std::max(t, 1e-9);
+      std::fprintf(stderr, "\rsweep: %lld/%lld runs, %.1f runs/s, ETA %.0f s   ",
+                   static_cast<long long>(done), static_cast<long long>(total), rate,
+                   (total - done) / std::max(rate, 1e-9));
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  const SweepResult result = run_sweep(scenario, options);
+  const nlohmann::ordered_json summary = summarise_sweep(result, scenario.sweep.seed);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::ordered_json manifest = {
+      {"version", SMCBENCH_VERSION},     {"git_revision", SMCBENCH_GIT_REVISION},
+      {"scenario", scenario_to_json(scenario)}, {"seed", scenario.sweep.seed},
+      {"runs", result.runs.size()},      {"threads", threads},
+      {"ranks", 1},                      {"wall_time_s", seconds}};
+  make_directories(out);
+  write_file_atomically((fs::path(out) / "runs.csv").string(), sweep_runs_csv(result));
+  write_file_atomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+  write_file_atomically((fs::path(out) / "manifest.json").string(), manifest.dump(2) + "\n");
+  std::string rates;
+  for (const auto& [name, c] : summary["controllers"].items()) {
+    rates += " " + name + " " + std::to_string(c["diverged"].get<long long>()) + "/" +
+             std::to_string(c["count"].get<long long>()) + " diverged;";
+  }
+  std::fprintf(stderr, "sweep: %s, %zu runs x %zu controllers in %.1f s on %d threads ->%s %s\n",
+               scenario.name.c_str(), result.runs.size(), result.controllers.size(), seconds,
+               threads, rates.c_str(), out.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -182,6 +247,18 @@ int main(int argc, char** argv) {
   simulate->add_option("--out", out, "output directory")->required();
   simulate->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
   simulate->add_flag("--no-figures", no_figures, "skip the PNG figures");
+
+  long long runs = -1, seed = -1;
+  int threads = 1;
+  bool progress = false;
+  auto* sweep = app.add_subcommand("sweep", "the Monte Carlo robustness sweep of a scenario");
+  sweep->add_option("scenario", scenario_path, "scenario YAML file")->required();
+  sweep->add_option("--out", out, "output directory")->required();
+  sweep->add_option("--runs", runs, "number of runs (overrides sweep.runs)");
+  sweep->add_option("--seed", seed, "seed (overrides sweep.seed)");
+  sweep->add_option("--threads", threads, "OpenMP threads (results do not depend on it)");
+  sweep->add_flag("--progress", progress, "progress on stderr even when it is not a terminal");
+  sweep->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
 
   std::vector<double> q{1.0, 1.5}, dq{0.0, 0.0}, tau{0.0, 0.0};
   bool plant = false;
@@ -202,6 +279,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures);
+    if (*sweep) return command_sweep(scenario_path, sets, out, runs, seed, threads, progress);
     if (*model) return command_model(scenario_path, sets, q, dq, tau, plant);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "smcbench: %s\n", e.what());

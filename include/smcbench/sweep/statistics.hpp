@@ -1,0 +1,30 @@
+// Sweep statistics (SPEC §8 summary.json): failure rates with exact Clopper–Pearson intervals,
+// per-metric order statistics over ok runs, and paired controller comparisons with percentile
+// bootstrap intervals (seeded, so reproducible) and win rates.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "smcbench/sweep/sweep_runner.hpp"
+
+namespace smcbench {
+
+/// Exact two-sided Clopper–Pearson interval for k successes in n trials (confidence 1 − alpha).
+std::pair<double, double> clopper_pearson(std::int64_t k, std::int64_t n, double alpha = 0.05);
+
+/// The p-quantile (p ∈ [0, 1]) of sorted values, linearly interpolated (Hyndman–Fan type 7).
+double quantile_sorted(const std::vector<double>& sorted, double p);
+
+/// 95 % percentile-bootstrap intervals of the mean and the median of `values`, from `resamples`
+/// resamples drawn with the Philox stream (seed, key). Returns {mean_lo, mean_hi, med_lo, med_hi}.
+std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std::uint64_t seed,
+                                          std::uint64_t key, int resamples = 1000);
+
+/// summary.json of a sweep (no timing or host information: bit-identical for any thread count).
+nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t seed);
+
+}  // namespace smcbench

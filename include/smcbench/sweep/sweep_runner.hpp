@@ -1,0 +1,50 @@
+// The Monte Carlo sweep (SPEC §7–8): every run of the design, each with every controller of the
+// scenario on the same sampled plant and the same random draws (common random numbers).
+//
+// Runs are independent: run i writes only result slot i, so the results are bit-identical for
+// any thread count (OpenMP, dynamic scheduling). The controllers' schedule is designed once and
+// shared read-only unless a swept field changes the design.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "smcbench/metrics/metrics.hpp"
+#include "smcbench/scenario/scenario.hpp"
+#include "smcbench/sim/trajectory.hpp"
+
+namespace smcbench {
+
+struct ControllerOutcome {
+  RunStatus status = RunStatus::kOk;
+  double diverged_at = 0.0;
+  MetricValues metrics{};
+};
+
+struct SweepRun {
+  std::vector<double> parameters;            ///< sampled values, in column order
+  std::vector<ControllerOutcome> outcomes;   ///< per controller, scenario order
+};
+
+struct SweepResult {
+  std::vector<std::string> controllers;  ///< names, scenario order
+  std::vector<std::string> columns;      ///< sampled-parameter columns
+  std::vector<SweepRun> runs;            ///< index = run
+};
+
+struct SweepOptions {
+  int threads = 1;
+  /// Called from one thread at a time with (runs done, total); may be empty.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+/// Runs the whole sweep of `scenario` (its sweep.runs, seed and sampler).
+/// @throws std::runtime_error when a controller cannot be designed.
+SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options);
+
+/// runs.csv: run,controller,status,<parameters>,<metrics>; 17 significant digits; null = empty.
+std::string sweep_runs_csv(const SweepResult& result);
+
+}  // namespace smcbench

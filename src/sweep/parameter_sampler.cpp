@@ -1,0 +1,158 @@
+#include "smcbench/sweep/parameter_sampler.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "smcbench/scenario/scenario_schema.hpp"
+#include "smcbench/sim/random_stream.hpp"
+
+namespace smcbench {
+namespace {
+
+double at(const std::vector<double>& v, int i) {
+  return v.size() == 1 ? v[0] : v[static_cast<std::size_t>(i)];
+}
+
+double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+ParameterSampler::ParameterSampler(const Scenario& base) : base_(base) {
+  const SweepConfig& sweep = base_.sweep;
+  if (sweep.sampler == Sampler::kSobol) {
+    throw std::invalid_argument("sweep.sampler: 'sobol' is not available in this build yet; use "
+                                "random, lhs or grid");
+  }
+  for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
+    const ParameterDistribution& d = sweep.parameters[p];
+    const NumericField field = find_numeric_field(base_, d.path);
+    if (field.values == nullptr) throw std::invalid_argument("no field " + d.path);
+    field_sizes_.push_back(field.size);
+    nominal_.emplace_back(field.values, field.values + field.size);
+    for (int i = 0; i < field.size; ++i) {
+      columns_.push_back(field.size == 1 ? d.path : d.path + "." + std::to_string(i));
+    }
+    if (d.dist == Distribution::kGrid) {
+      dimensions_.push_back({p, -1});
+    } else {
+      for (int i = 0; i < field.size; ++i) dimensions_.push_back({p, i});
+    }
+    for (const char* prefix : {"model.", "reference.", "controllers.", "simulation.sample_time",
+                               "simulation.horizon"}) {
+      if (starts_with(d.path, prefix)) changes_design_ = true;
+    }
+  }
+  if (sweep.sampler == Sampler::kGrid) {
+    runs_ = 1;
+    for (const auto& d : sweep.parameters) {
+      runs_ *= static_cast<std::int64_t>(d.values.size());
+      if (runs_ > 100000000) throw std::invalid_argument("the grid has more than 1e8 points");
+    }
+  } else {
+    runs_ = sweep.runs;
+  }
+  if (sweep.sampler == Sampler::kLhs) {
+    // One permutation of the strata per dimension (Fisher–Yates on a Philox stream).
+    const std::uint64_t n = static_cast<std::uint64_t>(runs_);
+    for (std::size_t j = 0; j < dimensions_.size(); ++j) {
+      std::vector<std::uint32_t> perm(n);
+      std::iota(perm.begin(), perm.end(), 0u);
+      const RandomStream stream(sweep.seed, 1000000 + j, Stream::kSampler);
+      for (std::uint64_t i = n; i > 1; --i) {
+        const double u = stream.uniforms(i)[0];
+        const std::uint64_t k = std::min<std::uint64_t>(static_cast<std::uint64_t>(u * i), i - 1);
+        std::swap(perm[i - 1], perm[k]);
+      }
+      lhs_permutations_.push_back(std::move(perm));
+    }
+  }
+}
+
+double ParameterSampler::transform(const ParameterDistribution& d, int i, double nominal,
+                                   double u) const {
+  switch (d.dist) {
+    case Distribution::kUniform:
+      if (!d.rel.empty()) {
+        const double r = at(d.rel, i);
+        return nominal * (1.0 - r + 2.0 * r * u);
+      }
+      return at(d.low, i) + u * (at(d.high, i) - at(d.low, i));
+    case Distribution::kNormal: {
+      const double mean = at(d.mean, i), sd = at(d.std, i);
+      if (sd == 0.0) return mean;
+      // Truncation by inversion: u is mapped into [Φ(a), Φ(b)].
+      const double lo = d.min.empty() ? 0.0 : normal_cdf((at(d.min, i) - mean) / sd);
+      const double hi = d.max.empty() ? 1.0 : normal_cdf((at(d.max, i) - mean) / sd);
+      double x = mean + sd * normal_quantile(lo + u * (hi - lo));
+      if (!d.min.empty()) x = std::max(x, at(d.min, i));
+      if (!d.max.empty()) x = std::min(x, at(d.max, i));
+      return x;
+    }
+    case Distribution::kLognormal:
+      return at(d.median, i) * std::exp(at(d.sigma, i) * normal_quantile(u));
+    case Distribution::kGrid:
+      break;
+  }
+  return nominal;
+}
+
+std::vector<double> ParameterSampler::sample(std::int64_t run) const {
+  const SweepConfig& sweep = base_.sweep;
+  std::vector<double> values;
+  values.reserve(columns_.size());
+  if (sweep.sampler == Sampler::kGrid) {
+    // Mixed radix, last parameter fastest.
+    std::vector<std::size_t> index(sweep.parameters.size());
+    std::int64_t rest = run;
+    for (std::size_t p = sweep.parameters.size(); p-- > 0;) {
+      const auto n = static_cast<std::int64_t>(sweep.parameters[p].values.size());
+      index[p] = static_cast<std::size_t>(rest % n);
+      rest /= n;
+    }
+    for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
+      const auto& row = sweep.parameters[p].values[index[p]];
+      for (int i = 0; i < field_sizes_[p]; ++i) values.push_back(at(row, i));
+    }
+    return values;
+  }
+  // Coordinates of run i in (0, 1)^d.
+  const RandomStream stream(sweep.seed, static_cast<std::uint64_t>(run), Stream::kSampler);
+  std::vector<double> u(dimensions_.size());
+  for (std::size_t j = 0; j < dimensions_.size(); ++j) {
+    const double r = stream.uniforms(j)[0];
+    if (sweep.sampler == Sampler::kLhs) {
+      u[j] = (lhs_permutations_[j][static_cast<std::size_t>(run)] + r) / static_cast<double>(runs_);
+    } else {
+      u[j] = r;
+    }
+  }
+  std::size_t j = 0;
+  for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
+    const ParameterDistribution& d = sweep.parameters[p];
+    if (d.dist == Distribution::kGrid) {
+      const std::size_t n = d.values.size();
+      const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(u[j++] * static_cast<double>(n)));
+      for (int i = 0; i < field_sizes_[p]; ++i) values.push_back(at(d.values[pick], i));
+    } else {
+      for (int i = 0; i < field_sizes_[p]; ++i) {
+        values.push_back(transform(d, i, nominal_[p][static_cast<std::size_t>(i)], u[j++]));
+      }
+    }
+  }
+  return values;
+}
+
+Scenario ParameterSampler::apply(const std::vector<double>& values) const {
+  Scenario s = base_;
+  std::size_t c = 0;
+  for (std::size_t p = 0; p < s.sweep.parameters.size(); ++p) {
+    const NumericField field = find_numeric_field(s, s.sweep.parameters[p].path);
+    for (int i = 0; i < field.size; ++i) field.values[i] = values[c++];
+  }
+  return s;
+}
+
+}  // namespace smcbench

@@ -1,0 +1,182 @@
+#include "smcbench/sweep/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "smcbench/sim/random_stream.hpp"
+
+namespace smcbench {
+namespace {
+
+// P(X ≥ k) for X ~ Binomial(n, p), summed in log space.
+double upper_tail(std::int64_t k, std::int64_t n, double p) {
+  if (k <= 0) return 1.0;
+  if (p <= 0.0) return 0.0;
+  if (p >= 1.0) return 1.0;
+  double sum = 0.0;
+  const double lp = std::log(p), lq = std::log1p(-p);
+  const double lgn = std::lgamma(static_cast<double>(n) + 1.0);
+  for (std::int64_t j = k; j <= n; ++j) {
+    const double lt = lgn - std::lgamma(static_cast<double>(j) + 1.0) -
+                      std::lgamma(static_cast<double>(n - j) + 1.0) + j * lp + (n - j) * lq;
+    sum += std::exp(lt);
+  }
+  return std::min(1.0, sum);
+}
+
+// Smallest p in [0, 1] with f(p) ≥ target for increasing f, by bisection.
+template <typename F>
+double solve_increasing(const F& f, double target) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) >= target ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::pair<double, double> clopper_pearson(std::int64_t k, std::int64_t n, double alpha) {
+  if (n <= 0) return {0.0, 1.0};
+  // lower: P(X ≥ k | p) = α/2; upper: P(X ≤ k | p) = α/2 ⇔ P(X ≥ k + 1 | p) = 1 − α/2.
+  const double lower = k == 0 ? 0.0
+                              : solve_increasing([&](double p) { return upper_tail(k, n, p); },
+                                                 alpha / 2);
+  const double upper = k == n ? 1.0
+                              : solve_increasing([&](double p) { return upper_tail(k + 1, n, p); },
+                                                 1.0 - alpha / 2);
+  return {lower, upper};
+}
+
+double quantile_sorted(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return NAN;
+  const double h = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(h));
+  if (i + 1 >= sorted.size()) return sorted.back();
+  return sorted[i] + (h - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
+}
+
+std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std::uint64_t seed,
+                                          std::uint64_t key, int resamples) {
+  const std::size_t n = values.size();
+  if (n == 0) return {NAN, NAN, NAN, NAN};
+  const RandomStream stream(seed, key, Stream::kBootstrap);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  std::vector<double> medians(static_cast<std::size_t>(resamples));
+  std::vector<double> draw(n);
+  std::uint64_t counter = 0;
+  for (int b = 0; b < resamples; ++b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; i += 2) {
+      const auto u = stream.uniforms(counter++);
+      for (std::size_t j = 0; j < 2 && i + j < n; ++j) {
+        const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(u[j] * static_cast<double>(n)));
+        draw[i + j] = values[pick];
+        sum += values[pick];
+      }
+    }
+    means[static_cast<std::size_t>(b)] = sum / static_cast<double>(n);
+    std::sort(draw.begin(), draw.end());
+    medians[static_cast<std::size_t>(b)] = quantile_sorted(draw, 0.5);
+  }
+  std::sort(means.begin(), means.end());
+  std::sort(medians.begin(), medians.end());
+  return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975),
+          quantile_sorted(medians, 0.025), quantile_sorted(medians, 0.975)};
+}
+
+nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t seed) {
+  nlohmann::ordered_json summary = nlohmann::ordered_json::object();
+  const std::size_t nc = result.controllers.size();
+  const auto n = static_cast<std::int64_t>(result.runs.size());
+  summary["runs"] = n;
+  summary["note"] = "metric statistics are over runs with status ok and a non-null value";
+  nlohmann::ordered_json per_controller = nlohmann::ordered_json::object();
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::int64_t ok = 0;
+    for (const auto& run : result.runs) ok += run.outcomes[c].status == RunStatus::kOk;
+    const std::int64_t diverged = n - ok;
+    const auto [lo, hi] = clopper_pearson(diverged, n);
+    nlohmann::ordered_json j = {{"count", n},
+                                {"ok", ok},
+                                {"diverged", diverged},
+                                {"failure_rate", n > 0 ? static_cast<double>(diverged) / n : 0.0},
+                                {"failure_rate_ci95", {lo, hi}}};
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (std::size_t m = 0; m < kMetricCount; ++m) {
+      std::vector<double> v;
+      for (const auto& run : result.runs) {
+        const ControllerOutcome& o = run.outcomes[c];
+        if (o.status == RunStatus::kOk && std::isfinite(o.metrics[m])) v.push_back(o.metrics[m]);
+      }
+      std::sort(v.begin(), v.end());
+      double mean = 0.0, sq = 0.0;
+      for (double x : v) mean += x;
+      mean = v.empty() ? NAN : mean / static_cast<double>(v.size());
+      for (double x : v) sq += (x - mean) * (x - mean);
+      const double sd = v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : NAN;
+      metrics[metric_names()[m]] = {
+          {"n", v.size()},
+          {"mean", number_or_null(mean)},
+          {"std", number_or_null(sd)},
+          {"min", number_or_null(v.empty() ? NAN : v.front())},
+          {"p5", number_or_null(quantile_sorted(v, 0.05))},
+          {"p50", number_or_null(quantile_sorted(v, 0.50))},
+          {"p95", number_or_null(quantile_sorted(v, 0.95))},
+          {"max", number_or_null(v.empty() ? NAN : v.back())}};
+    }
+    j["metrics"] = metrics;
+    per_controller[result.controllers[c]] = j;
+  }
+  summary["controllers"] = per_controller;
+
+  // Pairs (a, b), a before b: differences b − a over runs where both are ok; all metrics are
+  // "lower is better", so b wins a run when its value is lower (ties count one half).
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  std::uint64_t key = 0;
+  for (std::size_t a = 0; a < nc; ++a) {
+    for (std::size_t b = a + 1; b < nc; ++b) {
+      nlohmann::ordered_json pj = {{"a", result.controllers[a]}, {"b", result.controllers[b]},
+                                   {"difference", "b - a"}};
+      nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+      for (std::size_t m = 0; m < kMetricCount; ++m, ++key) {
+        std::vector<double> d;
+        double wins = 0.0;
+        for (const auto& run : result.runs) {
+          const ControllerOutcome& oa = run.outcomes[a];
+          const ControllerOutcome& ob = run.outcomes[b];
+          if (oa.status != RunStatus::kOk || ob.status != RunStatus::kOk) continue;
+          if (!std::isfinite(oa.metrics[m]) || !std::isfinite(ob.metrics[m])) continue;
+          const double diff = ob.metrics[m] - oa.metrics[m];
+          d.push_back(diff);
+          wins += diff < 0.0 ? 1.0 : (diff == 0.0 ? 0.5 : 0.0);
+        }
+        std::vector<double> sorted = d;
+        std::sort(sorted.begin(), sorted.end());
+        double mean = 0.0;
+        for (double x : d) mean += x;
+        mean = d.empty() ? NAN : mean / static_cast<double>(d.size());
+        const auto ci = bootstrap_intervals(d, seed, key);
+        metrics[metric_names()[m]] = {
+            {"n", d.size()},
+            {"median", number_or_null(quantile_sorted(sorted, 0.5))},
+            {"median_ci95", {number_or_null(ci[2]), number_or_null(ci[3])}},
+            {"mean", number_or_null(mean)},
+            {"mean_ci95", {number_or_null(ci[0]), number_or_null(ci[1])}},
+            {"b_win_rate", d.empty() ? nlohmann::ordered_json(nullptr)
+                                     : nlohmann::ordered_json(wins / static_cast<double>(d.size()))}};
+      }
+      pj["metrics"] = metrics;
+      pairs.push_back(pj);
+    }
+  }
+  summary["pairs"] = pairs;
+  return summary;
+}
+
+}  // namespace smcbench

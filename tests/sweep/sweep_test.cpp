@@ -1,0 +1,148 @@
+// The sweep: samplers, statistics with known answers, determinism across thread counts, and
+// diverged runs recorded as results.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "smcbench/scenario/scenario_loader.hpp"
+#include "smcbench/sweep/parameter_sampler.hpp"
+#include "smcbench/sweep/statistics.hpp"
+#include "smcbench/sweep/sweep_runner.hpp"
+
+namespace smcbench {
+namespace {
+
+Scenario scenario(const std::string& sweep_yaml) {
+  return load_scenario_text(
+      "disturbances:\n  - {type: white_noise, std: [0.5, 0.5]}\n" + sweep_yaml, "t.yaml");
+}
+
+TEST(ParameterSampler, LatinHypercubeHasOnePointPerStratumPerDimension) {
+  const Scenario s = scenario(R"(
+sweep:
+  runs: 50
+  sampler: lhs
+  parameters:
+    plant.m2: {dist: uniform, low: 1.0, high: 2.0}
+    plant.viscous: {dist: uniform, low: 0.0, high: 1.0}
+)");
+  const ParameterSampler sampler(s);
+  ASSERT_EQ(sampler.columns(), (std::vector<std::string>{"plant.m2", "plant.viscous.0", "plant.viscous.1"}));
+  for (int dim = 0; dim < 3; ++dim) {
+    std::set<int> strata;
+    for (int i = 0; i < 50; ++i) {
+      const double v = sampler.sample(i)[static_cast<std::size_t>(dim)];
+      const double u = dim == 0 ? v - 1.0 : v;
+      strata.insert(static_cast<int>(std::floor(u * 50)));
+    }
+    EXPECT_EQ(strata.size(), 50u) << "dimension " << dim;
+  }
+}
+
+TEST(ParameterSampler, GridCoversEveryCombination) {
+  const Scenario s = scenario(R"(
+sweep:
+  sampler: grid
+  parameters:
+    plant.m2: {dist: grid, values: [1.0, 1.5, 2.0]}
+    plant.viscous: {dist: grid, values: [[0, 0], [0.5, 0.5]]}
+)");
+  const ParameterSampler sampler(s);
+  ASSERT_EQ(sampler.runs(), 6);
+  std::set<std::pair<double, double>> seen;
+  for (int i = 0; i < 6; ++i) {
+    const auto v = sampler.sample(i);
+    seen.insert({v[0], v[1]});
+    EXPECT_EQ(v[1], v[2]);
+  }
+  EXPECT_EQ(seen.size(), 6u);
+}
+
+TEST(ParameterSampler, DistributionsRespectTheirSupportAndMoments) {
+  const Scenario s = scenario(R"(
+sweep:
+  runs: 4000
+  parameters:
+    plant.m1: {dist: normal, mean: 0.5, std: 0.2, min: 0.1, max: 0.9}
+    plant.J1: {dist: uniform, rel: 0.3}
+    plant.l2: {dist: lognormal, median: 0.8, sigma: 0.2}
+)");
+  const ParameterSampler sampler(s);
+  std::vector<double> logs;
+  for (int i = 0; i < 4000; ++i) {
+    const auto v = sampler.sample(i);
+    EXPECT_GE(v[0], 0.1);
+    EXPECT_LE(v[0], 0.9);
+    EXPECT_GE(v[1], 3.5);
+    EXPECT_LE(v[1], 6.5);
+    logs.push_back(std::log(v[2]));
+  }
+  std::sort(logs.begin(), logs.end());
+  EXPECT_NEAR(std::exp(quantile_sorted(logs, 0.5)), 0.8, 0.02);
+  EXPECT_EQ(sampler.apply(sampler.sample(7)).plant.m1, sampler.sample(7)[0]);
+}
+
+TEST(Statistics, ClopperPearsonAtTheEdgesAndAKnownCase) {
+  const auto none = clopper_pearson(0, 10);
+  EXPECT_EQ(none.first, 0.0);
+  EXPECT_NEAR(none.second, 1.0 - std::pow(0.025, 0.1), 1e-9);  // (α/2)^{1/n}
+  const auto all = clopper_pearson(10, 10);
+  EXPECT_NEAR(all.first, std::pow(0.025, 0.1), 1e-9);
+  EXPECT_EQ(all.second, 1.0);
+  const auto half = clopper_pearson(5, 10);  // published: [0.187086, 0.812914]
+  EXPECT_NEAR(half.first, 0.187086, 1e-6);
+  EXPECT_NEAR(half.second, 0.812914, 1e-6);
+}
+
+TEST(Statistics, BootstrapIntervalCoversTheKnownMean) {
+  std::vector<double> v;
+  for (int i = 0; i < 400; ++i) v.push_back(3.0 + std::sin(1.7 * i));  // mean ≈ 3
+  const auto ci = bootstrap_intervals(v, 1, 2);
+  double mean = 0;
+  for (double x : v) mean += x / v.size();
+  EXPECT_LT(ci[0], mean);
+  EXPECT_GT(ci[1], mean);
+  EXPECT_LT(ci[1] - ci[0], 0.3);
+  EXPECT_EQ(bootstrap_intervals(v, 1, 2), ci);  // seeded: reproducible
+}
+
+TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
+  const Scenario s = scenario(R"(
+sweep:
+  runs: 12
+  parameters:
+    plant.m2: {dist: uniform, rel: 0.3}
+    plant.J2: {dist: uniform, low: 2.0, high: 6.0}
+)");
+  SweepOptions one, two;
+  two.threads = 2;
+  const SweepResult a = run_sweep(s, one), b = run_sweep(s, two);
+  EXPECT_EQ(sweep_runs_csv(a), sweep_runs_csv(b));
+  EXPECT_EQ(summarise_sweep(a, 1).dump(), summarise_sweep(b, 1).dump());
+  // Common random numbers: controllers differ, but every controller saw run i's plant.
+  EXPECT_NE(a.runs[3].outcomes[0].metrics[0], a.runs[3].outcomes[1].metrics[0]);
+}
+
+TEST(Sweep, DivergingRunsAreRecordedAndTheSummaryStaysValid) {
+  const Scenario s = scenario(R"(
+sweep:
+  runs: 20
+  parameters:
+    plant.J1: {dist: uniform, low: 0.05, high: 5.0}
+)");
+  const SweepResult r = run_sweep(s, SweepOptions{});
+  int diverged = 0;
+  for (const auto& run : r.runs) diverged += run.outcomes[0].status == RunStatus::kDiverged;
+  EXPECT_GT(diverged, 0);
+  const auto summary = summarise_sweep(r, 1);
+  EXPECT_EQ(summary["controllers"]["csmc"]["diverged"].get<int>(), diverged);
+  const auto& rmse = summary["controllers"]["csmc"]["metrics"]["rmse_q1"];
+  EXPECT_EQ(rmse["n"].get<int>(), 20 - diverged);
+  EXPECT_TRUE(std::isfinite(rmse["p50"].get<double>()));
+  EXPECT_NE(sweep_runs_csv(r).find(",diverged,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace smcbench
