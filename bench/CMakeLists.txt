@@ -1,1 +1,5 @@
-
+find_package(benchmark REQUIRED)
+add_executable(smcbench_bench smcbench_bench.cpp)
+target_link_libraries(smcbench_bench PRIVATE smcbench benchmark::benchmark)
+target_compile_options(smcbench_bench PRIVATE ${SMCBENCH_WARNING_FLAGS})
+set_target_properties(smcbench_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

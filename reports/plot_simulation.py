@@ -30,7 +30,7 @@ def overlay(directory, runs):
     out = os.path.join(directory, "figures")
     os.makedirs(out, exist_ok=True)
     for stem, column, label, reference in style.PAPER_FIGURES:
-        fig, ax = plt.subplots(figsize=(5.5, 3.2))
+        fig, ax = plt.subplots(figsize=(5.5, 3.2), layout="constrained")
         if reference is not None:
             first = next(iter(runs.values()))
             ax.plot(first["t"], first[reference], "k--", label="reference")
@@ -45,7 +45,7 @@ def overlay(directory, runs):
 
 def panels(directory, runs):
     for name, data in runs.items():
-        fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True)
+        fig, axes = plt.subplots(4, 2, figsize=(9, 9), sharex=True, layout="constrained")
         for ax, (stem, column, label, reference) in zip(axes.T.flat, style.PAPER_FIGURES):
             if reference is not None:
                 ax.plot(data["t"], data[reference], "k--", label="reference")
@@ -55,7 +55,6 @@ def panels(directory, runs):
         for ax in axes[-1]:
             ax.set_xlabel("t [s]")
         fig.suptitle(f"{name}: paper Fig. 2-9")
-        fig.tight_layout()
         style.save_atomically(fig, os.path.join(directory, name, "figures.png"))
 
 

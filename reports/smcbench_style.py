@@ -35,7 +35,7 @@ def save_atomically(fig, path):
     fd, tmp = tempfile.mkstemp(prefix=".tmp.", suffix=".png", dir=directory)
     os.close(fd)
     try:
-        fig.savefig(tmp, format="png", bbox_inches="tight")
+        fig.savefig(tmp, format="png")
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

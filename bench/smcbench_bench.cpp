@@ -1,0 +1,133 @@
+// Microbenchmarks of the per-step control laws and their building blocks (Google Benchmark).
+// Inputs vary across iterations and pass through DoNotOptimize, so nothing is hoisted; every
+// fixture preallocates. Run: build/release/bench/smcbench_bench --benchmark_format=json
+#include <benchmark/benchmark.h>
+
+#include "smcbench/control/controller_set.hpp"
+#include "smcbench/control/dare.hpp"
+#include "smcbench/metrics/metrics.hpp"
+#include "smcbench/scenario/scenario_schema.hpp"
+#include "smcbench/sim/closed_loop.hpp"
+#include "smcbench/sim/rk4.hpp"
+
+namespace smcbench {
+namespace {
+
+Scenario scenario_with(const std::vector<ControllerConfig>& controllers) {
+  Scenario s;
+  s.controllers = controllers;
+  return s;
+}
+
+// One step of a control law on its precomputed schedule, k cycling over the horizon.
+void step_benchmark(benchmark::State& state, const ControllerConfig& config) {
+  const Scenario s = scenario_with({config});
+  const ControllerSet set = design_controllers(s);
+  auto c = set.prototypes[0]->clone();
+  c->reset();
+  Eigen::Vector4d x(0.1, -0.2, 0.05, 0.3);
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    const Eigen::Vector2d u = c->compute(k, x);
+    c->record_applied(u);
+    benchmark::DoNotOptimize(u);
+    x[0] += 1e-9;
+    if (++k > s.steps()) {
+      k = 0;
+      c->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Step_csmc(benchmark::State& state) { step_benchmark(state, default_controller("csmc")); }
+void BM_Step_osmc_equivalent(benchmark::State& state) {
+  step_benchmark(state, default_controller("osmc"));
+}
+void BM_Step_osmc_seed_eq42(benchmark::State& state) {
+  ControllerConfig c = default_controller("osmc");
+  c.law = OsmcLaw::kSeedEq42;
+  c.switching_gain = {30, 30};
+  step_benchmark(state, c);
+}
+
+void BM_Dare_sda(benchmark::State& state) {
+  const TwoLinkArm arm{ArmParameters{}};
+  Eigen::Matrix4d Gd, P;
+  Matrix42 Hd;
+  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  const Eigen::Matrix4d Q = 60.0 * Eigen::Matrix4d::Identity();
+  const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(Gd);
+    solve_dare_4x2(Gd, Hd, Q, R, P);
+    benchmark::DoNotOptimize(P);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ForwardDynamics(benchmark::State& state) {
+  const TwoLinkArm arm{ArmParameters{}};
+  Eigen::Vector2d q(0.3, 1.2), dq(0.5, -0.4), tau(10.0, 3.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    const Eigen::Vector2d ddq = arm.forward_dynamics(q, dq, tau);
+    benchmark::DoNotOptimize(ddq);
+    q[0] += 1e-9;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Rk4Substep(benchmark::State& state) {
+  const Plant plant{ArmParameters{}};
+  ArmState y(0.3, 1.2, 0.5, -0.4);
+  const Eigen::Vector2d tau(10.0, 3.0);
+  const auto f = [&](double, const ArmState& s) { return plant.derivative(s, tau); };
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(y);
+    y = rk4_step(f, 0.0, y, 1e-3);
+    benchmark::DoNotOptimize(y);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// One full 10 s run as the sweep runs it: shared schedule, 50 substeps, metrics included.
+void closed_loop_benchmark(benchmark::State& state, const ControllerConfig& config) {
+  Scenario s = scenario_with({config});
+  DisturbanceConfig d;
+  d.amplitude = {2.0, 1.5};
+  d.phase = {0.0, M_PI / 2};
+  s.disturbances = {d};
+  const ControllerSet set = design_controllers(s);
+  auto c = set.prototypes[0]->clone();
+  const ClosedLoop loop(s, 1, 0);
+  Trajectory trajectory;
+  for (auto _ : state) {
+    loop.run(*c, trajectory);
+    const MetricValues m = compute_metrics(trajectory, s.simulation);
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ClosedLoopRun_csmc(benchmark::State& state) {
+  closed_loop_benchmark(state, default_controller("csmc"));
+}
+void BM_ClosedLoopRun_osmc(benchmark::State& state) {
+  closed_loop_benchmark(state, default_controller("osmc"));
+}
+
+BENCHMARK(BM_Step_csmc);
+BENCHMARK(BM_Step_osmc_equivalent);
+BENCHMARK(BM_Step_osmc_seed_eq42);
+BENCHMARK(BM_Dare_sda);
+BENCHMARK(BM_ForwardDynamics);
+BENCHMARK(BM_Rk4Substep);
+BENCHMARK(BM_ClosedLoopRun_csmc)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopRun_osmc)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace smcbench
+
+BENCHMARK_MAIN();
