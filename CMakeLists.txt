@@ -63,6 +63,7 @@ add_library(smcbench
   src/sim/plant.cpp
   src/sim/closed_loop.cpp
   src/metrics/metrics.cpp
+  src/sweep/sobol_sequence.cpp
   src/sweep/parameter_sampler.cpp
   src/sweep/sweep_runner.cpp
   src/sweep/statistics.cpp

@@ -6,6 +6,7 @@
 
 #include "smcbench/scenario/scenario_schema.hpp"
 #include "smcbench/sim/random_stream.hpp"
+#include "smcbench/sweep/sobol_sequence.hpp"
 
 namespace smcbench {
 namespace {
@@ -22,10 +23,6 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 
 ParameterSampler::ParameterSampler(const Scenario& base) : base_(base) {
   const SweepConfig& sweep = base_.sweep;
-  if (sweep.sampler == Sampler::kSobol) {
-    throw std::invalid_argument("sweep.sampler: 'sobol' is not available in this build yet; use "
-                                "random, lhs or grid");
-  }
   for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
     const ParameterDistribution& d = sweep.parameters[p];
     const NumericField field = find_numeric_field(base_, d.path);
@@ -53,6 +50,14 @@ ParameterSampler::ParameterSampler(const Scenario& base) : base_(base) {
     }
   } else {
     runs_ = sweep.runs;
+  }
+  if (sweep.sampler == Sampler::kSobol && static_cast<int>(dimensions_.size()) > kSobolMaxDimensions) {
+    throw std::invalid_argument("sweep.sampler: 'sobol' supports at most " +
+                                std::to_string(kSobolMaxDimensions) + " sampled dimensions, got " +
+                                std::to_string(dimensions_.size()));
+  }
+  if (sweep.sampler == Sampler::kSobol && runs_ >= (std::int64_t{1} << 32) - 1) {
+    throw std::invalid_argument("sweep.sampler: 'sobol' supports fewer than 2^32 runs");
   }
   if (sweep.sampler == Sampler::kLhs) {
     // One permutation of the strata per dimension (Fisher–Yates on a Philox stream).
@@ -125,6 +130,9 @@ std::vector<double> ParameterSampler::sample(std::int64_t run) const {
     const double r = stream.uniforms(j)[0];
     if (sweep.sampler == Sampler::kLhs) {
       u[j] = (lhs_permutations_[j][static_cast<std::size_t>(run)] + r) / static_cast<double>(runs_);
+    } else if (sweep.sampler == Sampler::kSobol) {
+      // Unscrambled Sobol point run + 1: the origin (point 0) is skipped, so u ∈ (0, 1).
+      u[j] = sobol_point(static_cast<std::uint32_t>(run + 1), static_cast<int>(j));
     } else {
       u[j] = r;
     }

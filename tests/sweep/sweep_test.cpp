@@ -8,6 +8,7 @@
 
 #include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
+#include "smcbench/sweep/sobol_sequence.hpp"
 #include "smcbench/sweep/statistics.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
@@ -142,6 +143,67 @@ sweep:
   EXPECT_EQ(rmse["n"].get<int>(), 20 - diverged);
   EXPECT_TRUE(std::isfinite(rmse["p50"].get<double>()));
   EXPECT_NE(sweep_runs_csv(r).find(",diverged,"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace smcbench
+
+namespace smcbench {
+namespace {
+
+TEST(Sobol, FirstPointsMatchThePublishedSequence) {
+  // Dimensions 1 and 2 of the Sobol sequence in Gray-code order (Joe–Kuo's sobol.cc, Bratley–Fox).
+  const double d1[] = {0.0, 0.5, 0.75, 0.25, 0.375, 0.875, 0.625, 0.125};
+  const double d2[] = {0.0, 0.5, 0.25, 0.75, 0.375, 0.875, 0.125, 0.625};
+  for (std::uint32_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(sobol_point(i, 0), d1[i]) << i;
+    EXPECT_EQ(sobol_point(i, 1), d2[i]) << i;
+  }
+  EXPECT_THROW(sobol_point(1, kSobolMaxDimensions), std::invalid_argument);
+}
+
+TEST(Sobol, EveryDimensionIsStratifiedOnDyadicBlocks) {
+  // The first 2^m points, projected on any one coordinate, hit each interval [j/2^m, (j+1)/2^m)
+  // exactly once (each one-dimensional projection is a (0, m, 1)-net).
+  for (int dim = 0; dim < kSobolMaxDimensions; ++dim) {
+    for (int m : {4, 8, 10}) {
+      const std::uint32_t n = 1u << m;
+      std::vector<int> hits(n, 0);
+      for (std::uint32_t i = 0; i < n; ++i) ++hits[static_cast<std::size_t>(sobol_point(i, dim) * n)];
+      EXPECT_EQ(*std::min_element(hits.begin(), hits.end()), 1) << "dim " << dim << " m " << m;
+    }
+  }
+}
+
+TEST(Sobol, TwoDimensionalProjectionsAreNetsForTheFirstPairs) {
+  // Dimensions 1–2: the first 2^m points put one point in every elementary box of area 2^-m
+  // (a (0, m, 2)-net), here checked for the 4×4 boxes of 16 points.
+  std::set<std::pair<int, int>> boxes;
+  for (std::uint32_t i = 0; i < 16; ++i) {
+    boxes.insert({static_cast<int>(sobol_point(i, 0) * 4), static_cast<int>(sobol_point(i, 1) * 4)});
+  }
+  EXPECT_EQ(boxes.size(), 16u);
+}
+
+TEST(ParameterSampler, SobolSweepsAreUniformAndInsideTheUnitCube) {
+  const Scenario s = load_scenario_text(R"(
+sweep:
+  runs: 255
+  sampler: sobol
+  parameters:
+    plant.m2: {dist: uniform, low: 1.0, high: 2.0}
+    plant.J1: {dist: normal, mean: 5.0, std: 0.5, min: 0.5}
+)", "t.yaml");
+  const ParameterSampler sampler(s);
+  double mean = 0.0;
+  for (int i = 0; i < 255; ++i) {
+    const auto v = sampler.sample(i);
+    EXPECT_GT(v[0], 1.0);
+    EXPECT_LT(v[0], 2.0);
+    EXPECT_TRUE(std::isfinite(v[1]));
+    mean += v[0] / 255.0;
+  }
+  EXPECT_NEAR(mean, 1.5, 1e-2);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // The sweep's design: which value each swept field takes in each run (SPEC §7).
 //
 // Samplers map run i to a point u ∈ (0, 1)^d (random: Philox keyed by (seed, i); lhs: one point
-// per stratum per dimension, strata permuted by a seeded shuffle); distributions map each
-// coordinate to a value (uniform, normal by its quantile with optional truncation, lognormal, a
+// per stratum per dimension, strata permuted by a seeded shuffle; sobol: the unscrambled Joe–Kuo
+// Sobol point i + 1, the origin skipped); distributions map each coordinate to a value (uniform, normal by its quantile with optional truncation, lognormal, a
 // grid value drawn uniformly). The grid sampler enumerates the full factorial of the grid
 // distributions instead, the last parameter varying fastest.
 #pragma once
