@@ -67,6 +67,7 @@ add_library(smcbench
   src/sweep/parameter_sampler.cpp
   src/sweep/sweep_runner.cpp
   src/sweep/statistics.cpp
+  src/sweep/sweep_checkpoint.cpp
   src/sim/trajectory.cpp
 )
 add_library(smcbench::smcbench ALIAS smcbench)
@@ -92,6 +93,11 @@ target_compile_definitions(smcbench_cli PRIVATE
   SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}"
   SMCBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SMCBENCH_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/smcbench")
+
+if(SMCBENCH_WITH_MPI)
+  target_link_libraries(smcbench_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(smcbench_cli PRIVATE SMCBENCH_WITH_MPI)
+endif()
 
 # ---- install + package config: find_package(smcbench CONFIG REQUIRED) ----
 install(TARGETS smcbench EXPORT smcbenchTargets

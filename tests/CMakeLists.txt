@@ -50,3 +50,14 @@ add_test(NAME install.find_package_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+# MPI: two ranks write the same files as one process (its own build tree with MPI on).
+add_test(NAME sweep.mpi_two_ranks_match_one_process
+         COMMAND ${CMAKE_COMMAND} -DSMCBENCH=$<TARGET_FILE:smcbench_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_work -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep/mpi_test.cmake)
+set_tests_properties(sweep.mpi_two_ranks_match_one_process PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "SKIP: ")
+
+# Interrupt and resume, shards and merge: the same files as an uninterrupted single run.
+add_test(NAME sweep.resume_and_merge_are_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/resume_test.sh $<TARGET_FILE:smcbench_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_work)

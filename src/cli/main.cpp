@@ -2,7 +2,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <tuple>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +15,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#ifdef SMCBENCH_WITH_MPI
+#include <mpi.h>
+#endif
 #include <nlohmann/json.hpp>
 
 #include "smcbench/control/controller_set.hpp"
@@ -22,6 +28,7 @@
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
 #include "smcbench/sweep/statistics.hpp"
+#include "smcbench/sweep/sweep_checkpoint.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -167,31 +174,120 @@ int command_simulate(const std::string& scenario_path, const std::vector<std::st
   return kExitOk;
 }
 
-int command_sweep(const std::string& scenario_path, std::vector<std::string> sets,
-                  const std::string& out, long long runs, long long seed, int threads,
-                  bool progress) {
+// Set by SIGINT/SIGTERM: the sweep finishes the runs in flight, checkpoints and exits 130/143.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void request_stop(int signal) {
+  g_signal.store(signal);
+  g_stop.store(true);
+}
+
+int interrupted_exit_code() { return 128 + (g_signal.load() != 0 ? g_signal.load() : SIGTERM); }
+
+struct SweepCommand {
+  std::string scenario_path, out;
+  std::vector<std::string> sets;
+  long long runs = -1, seed = -1;
+  int threads = 1;
+  bool progress = false, resume = false;
+  std::string shard;  // "i/n"
+};
+
+// The outputs of a complete sweep: runs.csv, summary.json, manifest.json (atomically).
+void write_sweep_outputs(const std::string& out, const Scenario& scenario,
+                         const SweepResult& result, int threads, int ranks, double seconds,
+                         int shards = 1) {
+  const nlohmann::ordered_json summary = summarise_sweep(result, scenario.sweep.seed);
+  const nlohmann::ordered_json manifest = {
+      {"version", SMCBENCH_VERSION},
+      {"git_revision", SMCBENCH_GIT_REVISION},
+      {"scenario", scenario_to_json(scenario)},
+      {"scenario_hash", scenario_hash(scenario)},
+      {"seed", scenario.sweep.seed},
+      {"runs", result.runs.size()},
+      {"threads", threads},
+      {"ranks", ranks},
+      {"shards", shards},
+      {"wall_time_s", seconds}};
+  make_directories(out);
+  write_file_atomically((fs::path(out) / "runs.csv").string(), sweep_runs_csv(result));
+  write_file_atomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
+  write_file_atomically((fs::path(out) / "manifest.json").string(), manifest.dump(2) + "\n");
+  std::error_code ec;
+  fs::remove(fs::path(out) / "checkpoint.json", ec);
+  std::string rates;
+  for (const auto& [name, c] : summary["controllers"].items()) {
+    rates += " " + name + " " + std::to_string(c["diverged"].get<long long>()) + "/" +
+             std::to_string(c["count"].get<long long>()) + " diverged;";
+  }
+  std::fprintf(stderr, "sweep: %s, %zu runs x %zu controllers in %.1f s (%d threads, %d ranks, %d shards) ->%s %s\n",
+               scenario.name.c_str(), result.runs.size(), result.controllers.size(), seconds,
+               threads, ranks, shards, rates.c_str(), out.c_str());
+}
+
+std::pair<long long, long long> parse_shard(const std::string& text) {
+  long long i = -1, n = -1;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lld/%lld%c", &i, &n, &tail) != 2 || n < 1 || i < 0 || i >= n) {
+    throw UsageError("--shard " + text + ": expected i/n with 0 <= i < n, e.g. --shard 0/4");
+  }
+  return {i, n};
+}
+
+std::int64_t count_done(const SweepResult& result) {
+  std::int64_t n = 0;
+  for (char d : result.done) n += d;
+  return n;
+}
+
+int command_sweep(SweepCommand cmd, int rank, int ranks) {
   const auto start = std::chrono::steady_clock::now();
-  if (runs >= 0) sets.push_back("sweep.runs=" + std::to_string(runs));
-  if (seed >= 0) sets.push_back("sweep.seed=" + std::to_string(seed));
-  const Scenario scenario = load(scenario_path, sets);
-  check_output_directory(out);
-  if (threads < 1) throw UsageError("--threads must be at least 1");
+  if (cmd.runs >= 0) cmd.sets.push_back("sweep.runs=" + std::to_string(cmd.runs));
+  if (cmd.seed >= 0) cmd.sets.push_back("sweep.seed=" + std::to_string(cmd.seed));
+  const Scenario scenario = load(cmd.scenario_path, cmd.sets);
+  check_output_directory(cmd.out);
+  if (cmd.threads < 1) throw UsageError("--threads must be at least 1");
   try {
     ParameterSampler check(scenario);
     (void)check;
   } catch (const std::invalid_argument& e) {
-    throw UsageError(scenario_path + ": " + e.what());
+    throw UsageError(cmd.scenario_path + ": " + e.what());
   }
   try {
     design_controllers(scenario);
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("cannot design the controllers: ") + e.what());
   }
+  long long shard_index = 0, shard_count = 1;
+  if (!cmd.shard.empty()) {
+    if (ranks > 1) throw UsageError("--shard and MPI ranks cannot be combined");
+    std::tie(shard_index, shard_count) = parse_shard(cmd.shard);
+  }
+  if (ranks > 1) {
+    shard_index = rank;
+    shard_count = ranks;
+  }
+  const fs::path checkpoint_path = fs::path(cmd.out) / "checkpoint.json";
+  SweepResult known = empty_sweep_result(scenario);
+  if (cmd.resume) {
+    if (!fs::exists(checkpoint_path)) {
+      throw UsageError("--resume: " + checkpoint_path.string() + " does not exist");
+    }
+    try {
+      merge_checkpoint(read_text_file(checkpoint_path.string()), checkpoint_path.string(),
+                       scenario, known);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--resume: ") + e.what());
+    }
+  }
 
   SweepOptions options;
-  options.threads = threads;
-  const bool show = progress || ::isatty(STDERR_FILENO);
-  if (show) {
+  options.threads = cmd.threads;
+  options.shard_index = shard_index;
+  options.shard_count = shard_count;
+  options.resume = &known;
+  options.stop = &g_stop;
+  if (rank == 0 && (cmd.progress || ::isatty(STDERR_FILENO))) {
     options.progress = [start, last = std::make_shared<double>(-1.0)](std::int64_t done,
                                                                       std::int64_t total) {
       const double t =
@@ -205,33 +301,112 @@ int command_sweep(const std::string& scenario_path, std::vector<std::string> set
       if (done == total) std::fprintf(stderr, "\n");
     };
   }
-  const SweepResult result = run_sweep(scenario, options);
-  const nlohmann::ordered_json summary = summarise_sweep(result, scenario.sweep.seed);
+  // A single process keeps its checkpoint up to date, so that even a SIGKILL loses little.
+  const bool single = ranks == 1 && shard_count == 1;
+  if (single) {
+    make_directories(cmd.out);
+    options.checkpoint = [&](const SweepResult& partial) {
+      write_file_atomically(checkpoint_path.string(), checkpoint_to_text(partial, scenario));
+    };
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  SweepResult result = run_sweep(scenario, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::ordered_json manifest = {
-      {"version", SMCBENCH_VERSION},     {"git_revision", SMCBENCH_GIT_REVISION},
-      {"scenario", scenario_to_json(scenario)}, {"seed", scenario.sweep.seed},
-      {"runs", result.runs.size()},      {"threads", threads},
-      {"ranks", 1},                      {"wall_time_s", seconds}};
-  make_directories(out);
-  write_file_atomically((fs::path(out) / "runs.csv").string(), sweep_runs_csv(result));
-  write_file_atomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
-  write_file_atomically((fs::path(out) / "manifest.json").string(), manifest.dump(2) + "\n");
-  std::string rates;
-  for (const auto& [name, c] : summary["controllers"].items()) {
-    rates += " " + name + " " + std::to_string(c["diverged"].get<long long>()) + "/" +
-             std::to_string(c["count"].get<long long>()) + " diverged;";
+
+#ifdef SMCBENCH_WITH_MPI
+  if (ranks > 1) {
+    // Every rank's runs go to rank 0 as checkpoint text and are merged in index order.
+    const std::string mine = checkpoint_to_text(result, scenario);
+    int length = static_cast<int>(mine.size());
+    std::vector<int> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::string all;
+    if (rank == 0) {
+      int total = 0;
+      for (int r = 0; r < ranks; ++r) {
+        offsets[static_cast<std::size_t>(r)] = total;
+        total += lengths[static_cast<std::size_t>(r)];
+      }
+      all.resize(static_cast<std::size_t>(total));
+    }
+    MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
+                MPI_CHAR, 0, MPI_COMM_WORLD);
+    int stopped = g_stop.load() ? 1 : 0, any_stopped = 0;
+    MPI_Allreduce(&stopped, &any_stopped, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    if (rank != 0) return any_stopped ? interrupted_exit_code() : kExitOk;
+    result = empty_sweep_result(scenario);
+    for (int r = 0; r < ranks; ++r) {
+      merge_checkpoint(all.substr(static_cast<std::size_t>(offsets[static_cast<std::size_t>(r)]),
+                                  static_cast<std::size_t>(lengths[static_cast<std::size_t>(r)])),
+                       "rank " + std::to_string(r), scenario, result);
+    }
+    for (std::size_t i = 0; i < known.done.size(); ++i) {
+      if (known.done[i]) {
+        result.runs[i] = known.runs[i];
+        result.done[i] = 1;
+      }
+    }
   }
-  std::fprintf(stderr, "sweep: %s, %zu runs x %zu controllers in %.1f s on %d threads ->%s %s\n",
-               scenario.name.c_str(), result.runs.size(), result.controllers.size(), seconds,
-               threads, rates.c_str(), out.c_str());
+#endif
+
+  if (shard_count > 1 && ranks == 1) {
+    // One shard of an array job: its runs only, to be combined by `smcbench merge`.
+    make_directories(cmd.out);
+    write_file_atomically(checkpoint_path.string(), checkpoint_to_text(result, scenario));
+    std::fprintf(stderr, "sweep: shard %lld/%lld, %lld runs in %.1f s -> %s (combine with smcbench merge)\n",
+                 shard_index, shard_count, static_cast<long long>(count_done(result)), seconds,
+                 checkpoint_path.c_str());
+    return g_stop.load() ? interrupted_exit_code() : kExitOk;
+  }
+  if (!result.complete()) {
+    make_directories(cmd.out);
+    write_file_atomically(checkpoint_path.string(), checkpoint_to_text(result, scenario));
+    std::fprintf(stderr,
+                 "sweep: interrupted after %lld of %zu runs; checkpoint in %s (continue with --resume)\n",
+                 static_cast<long long>(count_done(result)), result.runs.size(),
+                 checkpoint_path.c_str());
+    return interrupted_exit_code();
+  }
+  write_sweep_outputs(cmd.out, scenario, result, cmd.threads, ranks, seconds);
   return kExitOk;
 }
 
-}  // namespace
+// `smcbench merge SHARD_DIR… --out DIR`: the outputs of a sweep run as independent shards.
+int command_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  const auto start = std::chrono::steady_clock::now();
+  check_output_directory(out);
+  std::vector<std::pair<std::string, std::string>> texts;
+  for (const auto& d : dirs) {
+    const std::string path = (fs::path(d) / "checkpoint.json").string();
+    try {
+      texts.emplace_back(path, read_text_file(path));
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string(e.what()) + " (not a shard directory)");
+    }
+  }
+  Scenario scenario;
+  SweepResult result;
+  try {
+    scenario = checkpoint_scenario(texts.front().second, texts.front().first);
+    result = empty_sweep_result(scenario);
+    for (const auto& [path, text] : texts) merge_checkpoint(text, path, scenario, result);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  const std::int64_t missing = static_cast<std::int64_t>(result.runs.size()) - count_done(result);
+  if (missing > 0) {
+    throw UsageError("merge: " + std::to_string(missing) + " of " +
+                     std::to_string(result.runs.size()) + " runs are in none of the shards");
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_sweep_outputs(out, scenario, result, 0, 1, seconds, static_cast<int>(dirs.size()));
+  return kExitOk;
+}
 
-int main(int argc, char** argv) {
+int run_cli(int argc, char** argv, int rank, int ranks) {
   CLI::App app{"smcbench: benchmark and Monte Carlo robustness suite for sliding-mode control "
                "of a 2-link arm"};
   app.require_subcommand(1);
@@ -248,17 +423,22 @@ int main(int argc, char** argv) {
   simulate->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
   simulate->add_flag("--no-figures", no_figures, "skip the PNG figures");
 
-  long long runs = -1, seed = -1;
-  int threads = 1;
-  bool progress = false;
+  SweepCommand sweep_cmd;
   auto* sweep = app.add_subcommand("sweep", "the Monte Carlo robustness sweep of a scenario");
-  sweep->add_option("scenario", scenario_path, "scenario YAML file")->required();
-  sweep->add_option("--out", out, "output directory")->required();
-  sweep->add_option("--runs", runs, "number of runs (overrides sweep.runs)");
-  sweep->add_option("--seed", seed, "seed (overrides sweep.seed)");
-  sweep->add_option("--threads", threads, "OpenMP threads (results do not depend on it)");
-  sweep->add_flag("--progress", progress, "progress on stderr even when it is not a terminal");
-  sweep->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
+  sweep->add_option("scenario", sweep_cmd.scenario_path, "scenario YAML file")->required();
+  sweep->add_option("--out", sweep_cmd.out, "output directory")->required();
+  sweep->add_option("--runs", sweep_cmd.runs, "number of runs (overrides sweep.runs)");
+  sweep->add_option("--seed", sweep_cmd.seed, "seed (overrides sweep.seed)");
+  sweep->add_option("--threads", sweep_cmd.threads, "OpenMP threads (results do not depend on it)");
+  sweep->add_flag("--progress", sweep_cmd.progress, "progress on stderr even when not a terminal");
+  sweep->add_flag("--resume", sweep_cmd.resume, "continue from DIR/checkpoint.json");
+  sweep->add_option("--shard", sweep_cmd.shard, "run only shard i of n (i/n); combine with merge");
+  sweep->add_option("--set", sweep_cmd.sets, "override a scenario field, PATH=VALUE (repeatable)");
+
+  std::vector<std::string> merge_dirs;
+  auto* merge = app.add_subcommand("merge", "combine the shard directories of a sweep");
+  merge->add_option("shards", merge_dirs, "shard output directories")->required();
+  merge->add_option("--out", out, "output directory")->required();
 
   std::vector<double> q{1.0, 1.5}, dq{0.0, 0.0}, tau{0.0, 0.0};
   bool plant = false;
@@ -273,23 +453,40 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    const int code = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 1);
     return code == 0 ? 0 : kExitBadInput;
   }
 
   try {
     if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures);
-    if (*sweep) return command_sweep(scenario_path, sets, out, runs, seed, threads, progress);
+    if (*sweep) return command_sweep(sweep_cmd, rank, ranks);
+    if (*merge) return command_merge(merge_dirs, out);
     if (*model) return command_model(scenario_path, sets, q, dq, tau, plant);
   } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "smcbench: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "smcbench: %s\n", e.what());
     return kExitBadInput;
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "smcbench: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "smcbench: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "smcbench: error: %s\n", e.what());
+    if (rank == 0) std::fprintf(stderr, "smcbench: error: %s\n", e.what());
     return kExitBadInput;
   }
   return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef SMCBENCH_WITH_MPI
+  int provided = 0, rank = 0, ranks = 1;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const int code = run_cli(argc, argv, rank, ranks);
+  MPI_Finalize();
+  return code;
+#else
+  return run_cli(argc, argv, 0, 1);
+#endif
 }

@@ -368,6 +368,26 @@ void apply_override(YAML::Node root, const Override& o) {
   if (parts.front() == "controllers" && !root["controllers"]) {
     root["controllers"] = YAML::Load("[{type: csmc, name: csmc}, {type: osmc, name: osmc}]");
   }
+  // Keys of sweep.parameters are themselves dotted paths: "sweep.parameters.plant.m2" sets the
+  // whole distribution of plant.m2, "sweep.parameters.plant.m2.high" one of its fields.
+  if (parts.size() > 2 && parts[0] == "sweep" && parts[1] == "parameters") {
+    if (!root["sweep"]) root["sweep"] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node sweep = root["sweep"];
+    if (!sweep.IsMap()) throw ScenarioError("--set " + o.path + ": sweep is not a map");
+    if (!sweep["parameters"]) sweep["parameters"] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node parameters = sweep["parameters"];
+    if (!parameters.IsMap()) throw ScenarioError("--set " + o.path + ": sweep.parameters is not a map");
+    std::string whole = parts[2];
+    for (std::size_t j = 3; j < parts.size(); ++j) whole += "." + parts[j];
+    const auto dot = whole.rfind('.');
+    if (dot != std::string::npos && parameters[whole.substr(0, dot)]) {
+      YAML::Node spec = parameters[whole.substr(0, dot)];
+      spec[whole.substr(dot + 1)] = value;
+    } else {
+      parameters[whole] = value;
+    }
+    return;
+  }
   YAML::Node node = root;
   std::size_t i = 0;
   while (i + 1 < parts.size()) {
@@ -640,8 +660,9 @@ class JsonWriter final : public FieldVisitor {
  private:
   static nlohmann::ordered_json number(double v) {
     if (std::isfinite(v)) return v;
-    if (std::isnan(v)) return "nan";
-    return v > 0 ? "inf" : "-inf";
+    // YAML spellings, so that the resolved scenario loads back as a scenario file.
+    if (std::isnan(v)) return ".nan";
+    return v > 0 ? ".inf" : "-.inf";
   }
   nlohmann::ordered_json& top() { return *stack_.back(); }
   std::vector<nlohmann::ordered_json*> stack_;

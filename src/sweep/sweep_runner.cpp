@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 
@@ -13,17 +15,49 @@
 
 namespace smcbench {
 
-SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
+bool SweepResult::complete() const {
+  return std::all_of(done.begin(), done.end(), [](char d) { return d != 0; });
+}
+
+SweepResult empty_sweep_result(const Scenario& scenario) {
   const ParameterSampler sampler(scenario);
-  const std::int64_t runs = sampler.runs();
   SweepResult result;
   for (const auto& c : scenario.controllers) result.controllers.push_back(c.name);
   result.columns = sampler.columns();
-  result.runs.resize(static_cast<std::size_t>(runs));
+  result.runs.resize(static_cast<std::size_t>(sampler.runs()));
+  result.done.assign(static_cast<std::size_t>(sampler.runs()), 0);
+  return result;
+}
+
+SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
+  const ParameterSampler sampler(scenario);
+  const std::int64_t runs = sampler.runs();
+  SweepResult result = empty_sweep_result(scenario);
+  if (options.resume != nullptr) {
+    if (options.resume->runs.size() != result.runs.size()) {
+      throw std::invalid_argument("the results to resume from have another number of runs");
+    }
+    for (std::size_t i = 0; i < result.runs.size(); ++i) {
+      if (options.resume->done[i]) {
+        result.runs[i] = options.resume->runs[i];
+        result.done[i] = 1;
+      }
+    }
+  }
+  // Publication of finished slots to the checkpoint writer: slot i is complete once
+  // finished[i] is set (release), read after an acquire load.
+  std::vector<std::atomic<char>> finished(static_cast<std::size_t>(runs));
+  std::int64_t already = 0;
+  for (std::size_t i = 0; i < finished.size(); ++i) {
+    finished[i].store(result.done[i], std::memory_order_relaxed);
+    already += result.done[i];
+  }
+  const auto started = std::chrono::steady_clock::now();
+  double last_checkpoint = 0.0;
 
   // Designed once, shared read-only by every thread (unless the sweep changes the design).
   const ControllerSet shared = design_controllers(scenario);
-  std::atomic<std::int64_t> done{0};
+  std::atomic<std::int64_t> done{already};
   std::atomic<bool> failed{false};
   std::string failure;
 
@@ -36,7 +70,9 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
 
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t i = 0; i < runs; ++i) {
-      if (failed.load()) continue;
+      if (failed.load() || i % options.shard_count != options.shard_index) continue;
+      if (finished[static_cast<std::size_t>(i)].load(std::memory_order_relaxed)) continue;
+      if (options.stop != nullptr && options.stop->load()) continue;
       SweepRun& slot = result.runs[static_cast<std::size_t>(i)];
       slot.parameters = sampler.sample(i);
       try {
@@ -59,14 +95,36 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
 #pragma omp critical(smcbench_sweep_failure)
         if (!failed.exchange(true)) failure = "run " + std::to_string(i) + ": " + e.what();
       }
+      if (failed.load()) continue;
+      finished[static_cast<std::size_t>(i)].store(1, std::memory_order_release);
       const std::int64_t n = ++done;
-      if (options.progress) {
+      if (options.progress || options.checkpoint) {
 #pragma omp critical(smcbench_sweep_progress)
-        options.progress(n, runs);
+        {
+          if (options.progress) options.progress(n, runs);
+          const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+          if (options.checkpoint && t - last_checkpoint >= options.checkpoint_interval) {
+            last_checkpoint = t;
+            // Only finished slots are read: the others may be being written.
+            SweepResult snapshot;
+            snapshot.controllers = result.controllers;
+            snapshot.columns = result.columns;
+            snapshot.runs.resize(result.runs.size());
+            snapshot.done.assign(result.runs.size(), 0);
+            for (std::size_t j = 0; j < finished.size(); ++j) {
+              if (finished[j].load(std::memory_order_acquire)) {
+                snapshot.done[j] = 1;
+                snapshot.runs[j] = result.runs[j];
+              }
+            }
+            options.checkpoint(snapshot);
+          }
+        }
       }
     }
   }
   if (failed) throw std::runtime_error(failure);
+  for (std::size_t i = 0; i < finished.size(); ++i) result.done[i] = finished[i].load();
   return result;
 }
 

@@ -89,9 +89,17 @@ sweep:
 TEST(ScenarioLoader, ResolvedJsonHasEveryDefault) {
   const nlohmann::ordered_json j = scenario_to_json(load_scenario_text("name: x", "t.yaml"));
   EXPECT_EQ(j["model"]["m2"], 1.5);
-  EXPECT_EQ(j["actuator"]["torque_limit"][0], "inf");
+  EXPECT_EQ(j["actuator"]["torque_limit"][0], ".inf");
   EXPECT_EQ(j["controllers"][1]["gain_schedule"], "per_step");
   EXPECT_EQ(j["simulation"]["substeps"], 50);
+}
+
+TEST(ScenarioLoader, TheResolvedJsonLoadsBackToTheSameScenario) {
+  const Scenario s = load_scenario_file(std::string(SMCBENCH_SOURCE_DIR) + "/scenarios/variants.yaml",
+                                        {parse_override("sweep.parameters.plant.m2={dist: uniform, rel: 0.2}")});
+  const nlohmann::ordered_json j = scenario_to_json(s);
+  const Scenario back = load_scenario_text(j.dump(), "resolved.json");
+  EXPECT_EQ(scenario_to_json(back).dump(), j.dump());
 }
 
 TEST(ScenarioLoader, ShippedScenariosLoad) {

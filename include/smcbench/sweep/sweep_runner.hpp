@@ -6,6 +6,7 @@
 // shared read-only unless a swept field changes the design.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -32,15 +33,32 @@ struct SweepResult {
   std::vector<std::string> controllers;  ///< names, scenario order
   std::vector<std::string> columns;      ///< sampled-parameter columns
   std::vector<SweepRun> runs;            ///< index = run
+  std::vector<char> done;                ///< done[i]: run i has its results
+  bool complete() const;
 };
 
 struct SweepOptions {
   int threads = 1;
+  /// Only runs i with i mod shard_count == shard_index (MPI ranks, --shard i/n).
+  std::int64_t shard_index = 0;
+  std::int64_t shard_count = 1;
+  /// Results already known (from a checkpoint or a merge): their runs are not run again.
+  const SweepResult* resume = nullptr;
+  /// When it becomes true, runs not yet started are skipped; runs in flight finish.
+  const std::atomic<bool>* stop = nullptr;
   /// Called from one thread at a time with (runs done, total); may be empty.
   std::function<void(std::int64_t, std::int64_t)> progress;
+  /// Called from one thread at a time, at most every `checkpoint_interval` seconds, with the
+  /// results so far (only slots with done set are complete); may be empty.
+  std::function<void(const SweepResult&)> checkpoint;
+  double checkpoint_interval = 10.0;
 };
 
-/// Runs the whole sweep of `scenario` (its sweep.runs, seed and sampler).
+/// An empty result (no run done) with the controllers, columns and run count of `scenario`.
+SweepResult empty_sweep_result(const Scenario& scenario);
+
+/// Runs the sweep of `scenario` (its sweep.runs, seed and sampler): every run of the shard not
+/// already in options.resume, unless options.stop is raised first.
 /// @throws std::runtime_error when a controller cannot be designed.
 SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options);
 
