@@ -1,5 +1,6 @@
-# Actuator-inertia uncertainty down to −90 %: the controllers' (D Hd)⁻¹ = B/Te gains then
-# overshoot the plant's real inertia, and some runs diverge. The suite reports them.
+# Actuator-inertia uncertainty from −90 % to +30 % (J ∈ [0.5, 6.5] kg·m² against a model of 5):
+# the controllers' (D Hd)⁻¹ = B/Te gains then overshoot a lighter plant, and many runs diverge.
+# The suite reports them, with their sampled inertias.
 name: inertia_sweep
 controllers:
   - {name: csmc, type: csmc}

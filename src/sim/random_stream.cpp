@@ -23,12 +23,17 @@ RandomStream::RandomStream(std::uint64_t seed, std::uint64_t run, std::uint32_t 
       // 20 bits of run-high and 12 bits of stream: runs up to 2^52, streams up to 4095.
       run_high_stream_((static_cast<std::uint32_t>(run >> 32) << 12) ^ (stream & 0xfffu)) {}
 
-std::array<double, 2> RandomStream::uniforms(std::uint64_t index) const {
+std::array<std::uint32_t, 4> RandomStream::words(std::uint64_t index) const {
   Philox::ctr_type counter = {{static_cast<std::uint32_t>(index),
                                static_cast<std::uint32_t>(index >> 32), run_low_,
                                run_high_stream_}};
   Philox::key_type key = {{key_[0], key_[1]}};
   const Philox::ctr_type r = Philox()(counter, key);
+  return {r[0], r[1], r[2], r[3]};
+}
+
+std::array<double, 2> RandomStream::uniforms(std::uint64_t index) const {
+  const auto r = words(index);
   return {to_unit(r[0], r[1]), to_unit(r[2], r[3])};
 }
 

@@ -69,25 +69,64 @@ std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std
   std::vector<double> means(static_cast<std::size_t>(resamples));
   std::vector<double> medians(static_cast<std::size_t>(resamples));
   std::vector<double> draw(n);
+  const std::uint64_t n64 = n;
   std::uint64_t counter = 0;
   for (int b = 0; b < resamples; ++b) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; i += 2) {
-      const auto u = stream.uniforms(counter++);
-      for (std::size_t j = 0; j < 2 && i + j < n; ++j) {
-        const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(u[j] * static_cast<double>(n)));
+    // Four indices per Philox draw: 32 random bits each, mapped to [0, n) by multiply-shift.
+    for (std::size_t i = 0; i < n; i += 4) {
+      const auto words = stream.words(counter++);
+      for (std::size_t j = 0; j < 4 && i + j < n; ++j) {
+        const std::size_t pick = static_cast<std::size_t>((words[j] * n64) >> 32);
         draw[i + j] = values[pick];
         sum += values[pick];
       }
     }
     means[static_cast<std::size_t>(b)] = sum / static_cast<double>(n);
-    std::sort(draw.begin(), draw.end());
-    medians[static_cast<std::size_t>(b)] = quantile_sorted(draw, 0.5);
+    // Median by selection (type 7: the mean of the two middle values for even n).
+    const std::size_t mid = (n - 1) / 2;
+    std::nth_element(draw.begin(), draw.begin() + static_cast<std::ptrdiff_t>(mid), draw.end());
+    double median = draw[mid];
+    if (n % 2 == 0) median = 0.5 * (median + *std::min_element(draw.begin() + static_cast<std::ptrdiff_t>(mid) + 1, draw.end()));
+    medians[static_cast<std::size_t>(b)] = median;
   }
   std::sort(means.begin(), means.end());
   std::sort(medians.begin(), medians.end());
   return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975),
           quantile_sorted(medians, 0.025), quantile_sorted(medians, 0.975)};
+}
+
+double wilcoxon_signed_rank_p(const std::vector<double>& differences) {
+  std::vector<double> magnitudes;
+  std::vector<int> signs;
+  for (double d : differences) {
+    if (d == 0.0) continue;  // Wilcoxon's treatment of zero differences: dropped
+    magnitudes.push_back(std::fabs(d));
+    signs.push_back(d > 0.0 ? 1 : -1);
+  }
+  const std::size_t n = magnitudes.size();
+  if (n == 0) return 1.0;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return magnitudes[a] < magnitudes[b]; });
+  double w_plus = 0.0, tie_term = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && magnitudes[order[j + 1]] == magnitudes[order[i]]) ++j;
+    const double rank = 0.5 * static_cast<double>(i + j) + 1.0;  // average rank of the tie
+    for (std::size_t k = i; k <= j; ++k) {
+      if (signs[order[k]] > 0) w_plus += rank;
+    }
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  const double nn = static_cast<double>(n);
+  const double mean = nn * (nn + 1.0) / 4.0;
+  const double var = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - tie_term / 48.0;
+  if (var <= 0.0) return 1.0;
+  const double z = std::max(0.0, std::fabs(w_plus - mean) - 0.5) / std::sqrt(var);
+  return std::erfc(z / std::sqrt(2.0));
 }
 
 nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t seed) {
@@ -131,49 +170,73 @@ nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t 
           {"max", number_or_null(v.empty() ? NAN : v.back())}};
     }
     j["metrics"] = metrics;
+    // The diverged runs with their sampled parameters, to replay any of them.
+    nlohmann::ordered_json diverged_runs = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < result.runs.size(); ++i) {
+      const ControllerOutcome& o = result.runs[i].outcomes[c];
+      if (o.status == RunStatus::kOk) continue;
+      nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+      for (std::size_t p = 0; p < result.columns.size(); ++p) {
+        parameters[result.columns[p]] = result.runs[i].parameters[p];
+      }
+      diverged_runs.push_back({{"run", i}, {"diverged_at", o.diverged_at}, {"parameters", parameters}});
+    }
+    j["diverged_runs"] = diverged_runs;
     per_controller[result.controllers[c]] = j;
   }
   summary["controllers"] = per_controller;
 
   // Pairs (a, b), a before b: differences b − a over runs where both are ok; all metrics are
-  // "lower is better", so b wins a run when its value is lower (ties count one half).
-  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
-  std::uint64_t key = 0;
-  for (std::size_t a = 0; a < nc; ++a) {
-    for (std::size_t b = a + 1; b < nc; ++b) {
-      nlohmann::ordered_json pj = {{"a", result.controllers[a]}, {"b", result.controllers[b]},
-                                   {"difference", "b - a"}};
-      nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
-      for (std::size_t m = 0; m < kMetricCount; ++m, ++key) {
-        std::vector<double> d;
-        double wins = 0.0;
-        for (const auto& run : result.runs) {
-          const ControllerOutcome& oa = run.outcomes[a];
-          const ControllerOutcome& ob = run.outcomes[b];
-          if (oa.status != RunStatus::kOk || ob.status != RunStatus::kOk) continue;
-          if (!std::isfinite(oa.metrics[m]) || !std::isfinite(ob.metrics[m])) continue;
-          const double diff = ob.metrics[m] - oa.metrics[m];
-          d.push_back(diff);
-          wins += diff < 0.0 ? 1.0 : (diff == 0.0 ? 0.5 : 0.0);
-        }
-        std::vector<double> sorted = d;
-        std::sort(sorted.begin(), sorted.end());
-        double mean = 0.0;
-        for (double x : d) mean += x;
-        mean = d.empty() ? NAN : mean / static_cast<double>(d.size());
-        const auto ci = bootstrap_intervals(d, seed, key);
-        metrics[metric_names()[m]] = {
-            {"n", d.size()},
-            {"median", number_or_null(quantile_sorted(sorted, 0.5))},
-            {"median_ci95", {number_or_null(ci[2]), number_or_null(ci[3])}},
-            {"mean", number_or_null(mean)},
-            {"mean_ci95", {number_or_null(ci[0]), number_or_null(ci[1])}},
-            {"b_win_rate", d.empty() ? nlohmann::ordered_json(nullptr)
-                                     : nlohmann::ordered_json(wins / static_cast<double>(d.size()))}};
-      }
-      pj["metrics"] = metrics;
-      pairs.push_back(pj);
+  // "lower is better", so b wins a run when its value is lower (ties count one half). Each
+  // (pair, metric) has its own bootstrap stream, so the loop may run in parallel.
+  std::vector<std::pair<std::size_t, std::size_t>> pair_list;
+  for (std::size_t a = 0; a < nc; ++a)
+    for (std::size_t b = a + 1; b < nc; ++b) pair_list.emplace_back(a, b);
+  const std::size_t cells = pair_list.size() * kMetricCount;
+  std::vector<nlohmann::ordered_json> cell(cells);
+#pragma omp parallel for schedule(dynamic)
+  for (std::size_t index = 0; index < cells; ++index) {
+    const auto [a, b] = pair_list[index / kMetricCount];
+    const std::size_t m = index % kMetricCount;
+    std::vector<double> d;
+    double wins = 0.0;
+    for (const auto& run : result.runs) {
+      const ControllerOutcome& oa = run.outcomes[a];
+      const ControllerOutcome& ob = run.outcomes[b];
+      if (oa.status != RunStatus::kOk || ob.status != RunStatus::kOk) continue;
+      if (!std::isfinite(oa.metrics[m]) || !std::isfinite(ob.metrics[m])) continue;
+      const double diff = ob.metrics[m] - oa.metrics[m];
+      d.push_back(diff);
+      wins += diff < 0.0 ? 1.0 : (diff == 0.0 ? 0.5 : 0.0);
     }
+    std::vector<double> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    double mean = 0.0;
+    for (double x : d) mean += x;
+    mean = d.empty() ? NAN : mean / static_cast<double>(d.size());
+    const auto ci = bootstrap_intervals(d, seed, index);
+    cell[index] = {
+        {"n", d.size()},
+        {"median", number_or_null(quantile_sorted(sorted, 0.5))},
+        {"median_ci95", {number_or_null(ci[2]), number_or_null(ci[3])}},
+        {"mean", number_or_null(mean)},
+        {"mean_ci95", {number_or_null(ci[0]), number_or_null(ci[1])}},
+        {"b_win_rate", d.empty() ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(wins / static_cast<double>(d.size()))},
+        {"wilcoxon_p", d.empty() ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(wilcoxon_signed_rank_p(d))}};
+  }
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  for (std::size_t p = 0; p < pair_list.size(); ++p) {
+    nlohmann::ordered_json pj = {{"a", result.controllers[pair_list[p].first]},
+                                 {"b", result.controllers[pair_list[p].second]},
+                                 {"difference", "b - a"}};
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (std::size_t m = 0; m < kMetricCount; ++m) {
+      metrics[metric_names()[m]] = std::move(cell[p * kMetricCount + m]);
+    }
+    pj["metrics"] = metrics;
+    pairs.push_back(pj);
   }
   summary["pairs"] = pairs;
   return summary;

@@ -208,3 +208,21 @@ sweep:
 
 }  // namespace
 }  // namespace smcbench
+
+namespace smcbench {
+namespace {
+
+TEST(Statistics, WilcoxonSignedRankAgainstKnownCases) {
+  // Symmetric around zero: no evidence, p = 1 after the continuity correction.
+  EXPECT_NEAR(wilcoxon_signed_rank_p({-3, -2, -1, 1, 2, 3}), 1.0, 1e-12);
+  // All 20 differences positive and distinct: W+ = 210, mean 105, var 717.5;
+  // z = (105 − 0.5) / √717.5 = 3.9013, p = erfc(z / √2) = 9.57e-5.
+  std::vector<double> up;
+  for (int i = 1; i <= 20; ++i) up.push_back(i * 0.1);
+  EXPECT_NEAR(wilcoxon_signed_rank_p(up), std::erfc((104.5 / std::sqrt(717.5)) / std::sqrt(2.0)), 1e-12);
+  EXPECT_LT(wilcoxon_signed_rank_p(up), 1e-4);
+  EXPECT_EQ(wilcoxon_signed_rank_p({0.0, 0.0}), 1.0);
+}
+
+}  // namespace
+}  // namespace smcbench

@@ -26,6 +26,8 @@ class RandomStream {
 
   /// Two independent uniforms in (0, 1) with 53 random bits each, for draw `index`.
   std::array<double, 2> uniforms(std::uint64_t index) const;
+  /// The four raw 32-bit words of draw `index`.
+  std::array<std::uint32_t, 4> words(std::uint64_t index) const;
   /// Two independent standard normals for draw `index` (Box–Muller on uniforms(index)).
   std::array<double, 2> normals(std::uint64_t index) const;
 

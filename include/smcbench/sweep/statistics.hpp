@@ -3,6 +3,7 @@
 // bootstrap intervals (seeded, so reproducible) and win rates.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -23,6 +24,11 @@ double quantile_sorted(const std::vector<double>& sorted, double p);
 /// resamples drawn with the Philox stream (seed, key). Returns {mean_lo, mean_hi, med_lo, med_hi}.
 std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std::uint64_t seed,
                                           std::uint64_t key, int resamples = 1000);
+
+/// Two-sided p-value of the Wilcoxon signed-rank test that the differences are centred on 0
+/// (zeros dropped, average ranks for ties with the tie-corrected variance, normal approximation
+/// with continuity correction).
+double wilcoxon_signed_rank_p(const std::vector<double>& differences);
 
 /// summary.json of a sweep (no timing or host information: bit-identical for any thread count).
 nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t seed);

@@ -1,0 +1,14 @@
+# A 2-D full-factorial grid for heat maps: distal mass × sinusoid amplitude (7 × 7 = 49 runs).
+name: grid_mass_disturbance
+disturbances:
+  - {type: sinusoid, amplitude: [2.0, 1.5], frequency: [1.0, 1.0], phase: [0.0, 1.5707963267948966]}
+controllers:
+  - {name: csmc, type: csmc}
+  - {name: osmc, type: osmc}
+sweep:
+  sampler: grid
+  parameters:
+    plant.m2: {dist: grid, values: [0.9, 1.2, 1.5, 1.8, 2.1, 2.4, 2.7]}
+    disturbances.0.amplitude:
+      dist: grid
+      values: [[0, 0], [1, 0.75], [2, 1.5], [4, 3], [8, 6], [16, 12], [32, 24]]
