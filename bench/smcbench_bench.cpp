@@ -9,6 +9,7 @@
 #include "smcbench/scenario/scenario_schema.hpp"
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sim/rk4.hpp"
+#include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
 namespace {
@@ -92,13 +93,20 @@ void BM_Rk4Substep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// One full 10 s run as the sweep runs it: shared schedule, 50 substeps, metrics included.
-void closed_loop_benchmark(benchmark::State& state, const ControllerConfig& config) {
-  Scenario s = scenario_with({config});
+// The paper's disturbed case: sinusoidal torque disturbance, +20 % distal mass.
+Scenario disturbed(const std::vector<ControllerConfig>& controllers) {
+  Scenario s = scenario_with(controllers);
   DisturbanceConfig d;
   d.amplitude = {2.0, 1.5};
   d.phase = {0.0, M_PI / 2};
   s.disturbances = {d};
+  s.plant.m2 = 1.8;
+  return s;
+}
+
+// One full 10 s run as the sweep runs it: shared schedule, 50 substeps, metrics included.
+void closed_loop_benchmark(benchmark::State& state, const ControllerConfig& config) {
+  const Scenario s = disturbed({config});
   const ControllerSet set = design_controllers(s);
   auto c = set.prototypes[0]->clone();
   const ClosedLoop loop(s, 1, 0);
@@ -118,6 +126,48 @@ void BM_ClosedLoopRun_osmc(benchmark::State& state) {
   closed_loop_benchmark(state, default_controller("osmc"));
 }
 
+// The same plant integrated under the torques a CSMC run recorded, with nothing else: the floor
+// that BM_ClosedLoopRun_* are compared against.
+void BM_PlantOnlyRun(benchmark::State& state) {
+  const Scenario s = disturbed({default_controller("csmc")});
+  const ControllerSet set = design_controllers(s);
+  auto c = set.prototypes[0]->clone();
+  const ClosedLoop loop(s, 1, 0);
+  Trajectory recorded;
+  loop.run(*c, recorded);
+  const Plant plant(s.plant);
+  const DisturbanceSet disturbances(s.disturbances, 1, 0);
+  const double Te = s.simulation.sample_time;
+  const int substeps = s.simulation.substeps;
+  for (auto _ : state) {
+    ArmState y(s.initial.q[0], s.initial.q[1], s.initial.dq[0], s.initial.dq[1]);
+    for (int k = 0; k + 1 < recorded.size; ++k) {
+      plant.advance(y, k * Te, Te, substeps, recorded.samples[static_cast<std::size_t>(k)].tau,
+                    disturbances, static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(substeps));
+    }
+    benchmark::DoNotOptimize(y);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// Sweep throughput: 32 runs × 2 controllers of the paper's disturbed case with sampled masses,
+// on 1 or 2 threads (wall-clock time); items are closed-loop runs.
+void BM_Sweep(benchmark::State& state) {
+  Scenario s = disturbed(default_controllers());
+  s.sweep.runs = 32;
+  ParameterDistribution m2;
+  m2.path = "plant.m2";
+  m2.rel = {0.2};
+  s.sweep.parameters = {m2};
+  SweepOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const SweepResult r = run_sweep(s, options);
+    benchmark::DoNotOptimize(r.runs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 64);
+}
+
 BENCHMARK(BM_Step_csmc);
 BENCHMARK(BM_Step_osmc_equivalent);
 BENCHMARK(BM_Step_osmc_seed_eq42);
@@ -126,6 +176,8 @@ BENCHMARK(BM_ForwardDynamics);
 BENCHMARK(BM_Rk4Substep);
 BENCHMARK(BM_ClosedLoopRun_csmc)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoopRun_osmc)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlantOnlyRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sweep)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace smcbench
