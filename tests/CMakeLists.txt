@@ -61,3 +61,9 @@ set_tests_properties(sweep.mpi_two_ranks_match_one_process PROPERTIES TIMEOUT 90
 add_test(NAME sweep.resume_and_merge_are_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/resume_test.sh $<TARGET_FILE:smcbench_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_work)
+
+# The performance gate itself (bench/gate.py over compare.py) on synthetic slowdowns.
+add_test(NAME bench.gate_fails_on_slowdown_not_on_noise
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/gate_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/gate_work)
+set_tests_properties(bench.gate_fails_on_slowdown_not_on_noise PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")

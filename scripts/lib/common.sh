@@ -36,7 +36,7 @@ FIGURE_PACKAGES=(python3 python3-matplotlib python3-numpy)
 # The test suite: GoogleTest, and SLICOT (Fortran, with LAPACK/BLAS) as the independent DARE
 # reference; Google Benchmark for the benchmark target; Open MPI for the two-rank sweep test.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortran
-               openmpi-bin libopenmpi-dev)
+               openmpi-bin libopenmpi-dev python3-scipy libbenchmark-tools)
 
 # configure_and_build PRESET [cmake -D options…]: quiet unless something fails.
 configure_and_build() {
