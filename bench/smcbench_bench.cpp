@@ -5,6 +5,8 @@
 
 #include "smcbench/control/controller_set.hpp"
 #include "smcbench/control/dare.hpp"
+#include "smcbench/control/lqr.hpp"
+#include "control/slicot_reference.hpp"
 #include "smcbench/metrics/metrics.hpp"
 #include "smcbench/scenario/scenario_schema.hpp"
 #include "smcbench/sim/closed_loop.hpp"
@@ -51,6 +53,103 @@ void BM_Step_osmc_seed_eq42(benchmark::State& state) {
   c.law = OsmcLaw::kSeedEq42;
   c.switching_gain = {30, 30};
   step_benchmark(state, c);
+}
+
+void BM_Step_csmc_sat(benchmark::State& state) {
+  ControllerConfig c = default_controller("csmc");
+  c.switching = SwitchingFunction::kSat;
+  c.switching_gain = {1, 1};
+  step_benchmark(state, c);
+}
+void BM_Step_csmc_tanh(benchmark::State& state) {
+  ControllerConfig c = default_controller("csmc");
+  c.switching = SwitchingFunction::kTanh;
+  c.switching_gain = {1, 1};
+  step_benchmark(state, c);
+}
+
+// The per-step OSMC law with its DARE and LQR gain solved at that step (gain_schedule per_step
+// computed online instead of from the precomputed schedule).
+void BM_Step_osmc_per_step_dare(benchmark::State& state) {
+  const Scenario s = scenario_with({default_controller("osmc")});
+  const ControllerSet set = design_controllers(s);
+  auto c = set.prototypes[0]->clone();
+  c->reset();
+  const ErrorModel& model = *set.error_model;
+  const Eigen::Matrix4d Q = 60.0 * Eigen::Matrix4d::Identity();
+  const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
+  Eigen::Matrix4d P;
+  Eigen::Vector4d x(0.1, -0.2, 0.05, 0.3);
+  int k = 0;
+  for (auto _ : state) {
+    const ErrorModelStep& step = model.steps[static_cast<std::size_t>(k)];
+    solve_dare_4x2(step.Gd, step.Hd, Q, R, P);
+    const Matrix24 E = lqr_gain(step.Gd, step.Hd, R, P);
+    benchmark::DoNotOptimize(E);
+    const Eigen::Vector2d u = c->compute(k, x);
+    c->record_applied(u);
+    benchmark::DoNotOptimize(u);
+    x[0] += 1e-9;
+    if (++k > s.steps()) {
+      k = 0;
+      c->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The arm's 4×2 DARE at t = 0, solved by SLICOT SB02OD (the tests' independent reference).
+void BM_Dare_reference(benchmark::State& state) {
+  const TwoLinkArm arm{ArmParameters{}};
+  Eigen::Matrix4d Gd;
+  Matrix42 Hd;
+  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  const Eigen::MatrixXd A = Gd, B = Hd, Q = 60.0 * Eigen::MatrixXd::Identity(4, 4);
+  Eigen::MatrixXd R(2, 2);
+  R << 1.0, 0.0, 0.0, 0.5;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(A.data());
+    const Eigen::MatrixXd P = testing::slicot_dare(A, B, Q, R);
+    benchmark::DoNotOptimize(P.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_LqrGain(benchmark::State& state) {
+  const TwoLinkArm arm{ArmParameters{}};
+  Eigen::Matrix4d Gd, P;
+  Matrix42 Hd;
+  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
+  solve_dare_4x2(Gd, Hd, 60.0 * Eigen::Matrix4d::Identity(), R, P);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(P);
+    const Matrix24 E = lqr_gain(Gd, Hd, R, P);
+    benchmark::DoNotOptimize(E);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The backward Riccati recursion over 200 steps of the reference (gain_schedule finite_horizon).
+void BM_FiniteHorizon200(benchmark::State& state) {
+  const Scenario s;
+  const TwoLinkArm arm(s.model);
+  const ErrorModel model = build_error_model(arm, ReferenceTrajectory(s.reference), 0.05, 199);
+  std::vector<Eigen::Matrix4d> Gd;
+  std::vector<Matrix42> Hd;
+  for (const auto& step : model.steps) {
+    Gd.push_back(step.Gd);
+    Hd.push_back(step.Hd);
+  }
+  const Eigen::Matrix4d Q = 60.0 * Eigen::Matrix4d::Identity();
+  const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
+  Eigen::Matrix4d P;
+  solve_dare_4x2(Gd.back(), Hd.back(), Q, R, P);
+  for (auto _ : state) {
+    const auto E = finite_horizon_gains(Gd, Hd, Q, R, P);
+    benchmark::DoNotOptimize(E.data());
+  }
+  state.SetItemsProcessed(state.iterations());
 }
 
 void BM_Dare_sda(benchmark::State& state) {
@@ -171,7 +270,13 @@ void BM_Sweep(benchmark::State& state) {
 BENCHMARK(BM_Step_csmc);
 BENCHMARK(BM_Step_osmc_equivalent);
 BENCHMARK(BM_Step_osmc_seed_eq42);
+BENCHMARK(BM_Step_csmc_sat);
+BENCHMARK(BM_Step_csmc_tanh);
+BENCHMARK(BM_Step_osmc_per_step_dare);
 BENCHMARK(BM_Dare_sda);
+BENCHMARK(BM_Dare_reference);
+BENCHMARK(BM_LqrGain);
+BENCHMARK(BM_FiniteHorizon200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardDynamics);
 BENCHMARK(BM_Rk4Substep);
 BENCHMARK(BM_ClosedLoopRun_csmc)->Unit(benchmark::kMillisecond);

@@ -32,26 +32,28 @@ SlidingModeController::SlidingModeController(ControllerConfig config,
     : Controller(std::move(config), std::move(error_model)), surface_(std::move(surface)) {
   lambda_ << config_.surface_lambda[0], config_.surface_lambda[1];
   gain_ << config_.switching_gain[0], config_.switching_gain[1];
+  has_switching_ = gain_[0] != 0.0 || gain_[1] != 0.0;
 }
 
 void SlidingModeController::reset() {
-  x_prev_.setZero();
+  DGdx_prev_.setZero();
   u_prev_.setZero();
   sigma_.setZero();
 }
 
-Eigen::Vector2d SlidingModeController::estimate_disturbance(int k, const Eigen::Vector4d& x,
-                                                            const Eigen::Vector2d& Dx) {
+Eigen::Vector2d SlidingModeController::estimate_disturbance(int k, const Eigen::Vector2d& Dx,
+                                                            const Eigen::Vector2d& DGdx) {
   Eigen::Vector2d Dd = Eigen::Vector2d::Zero();
   if (config_.disturbance_estimate && k > 0) {
     const SurfaceStep& prev = (*surface_)[static_cast<std::size_t>(k - 1)];
-    Dd = Dx - prev.DGd * x_prev_ - prev.DHd * u_prev_;  // seed eq. (39), delayed
+    Dd = Dx - DGdx_prev_ - prev.DHd * u_prev_;  // seed eq. (39), delayed
   }
-  x_prev_ = x;
+  DGdx_prev_ = DGdx;
   return Dd;
 }
 
 Eigen::Vector2d SlidingModeController::switching_term(const Eigen::Vector2d& sigma) const {
+  if (!has_switching_) return Eigen::Vector2d::Zero();
   return gain_.cwiseProduct(switching(sigma, config_.switching, config_.boundary_layer));
 }
 

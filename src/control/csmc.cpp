@@ -17,9 +17,10 @@ std::unique_ptr<Controller> Csmc::clone() const {
 Eigen::Vector2d Csmc::compute(int k, const Eigen::Vector4d& x) {
   const SurfaceStep& s = (*surface_)[static_cast<std::size_t>(k)];
   const Eigen::Vector2d Dx = apply_surface(lambda_, x);
-  const Eigen::Vector2d Dd = estimate_disturbance(k, x, Dx);
-  sigma_ = Dx;                                                            // eq. (20)
-  const Eigen::Vector2d u = -s.DHd_inv * (s.DGd * x + Dd) - switching_term(sigma_);  // eq. (24)
+  const Eigen::Vector2d DGdx = s.DGd * x;
+  const Eigen::Vector2d Dd = estimate_disturbance(k, Dx, DGdx);
+  sigma_ = Dx;                                                          // eq. (20)
+  const Eigen::Vector2d u = -s.DHd_inv * (DGdx + Dd) - switching_term(sigma_);  // eq. (24)
   u_prev_ = u;
   return u;
 }

@@ -70,7 +70,13 @@ int sda(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, M>&
     throw std::runtime_error("solve_dare: relative residual " + std::to_string(residual) +
                              " after convergence: the problem is too ill-conditioned");
   }
-  // Stabilising: the closed loop A − B K must be Schur stable.
+  // Stabilising: the closed loop A − B K must be Schur stable. The doubling iterate A_k behaves
+  // like (A − B K)^(2^k): when it has vanished the loop is stable and the eigenvalue check is
+  // skipped; otherwise the spectral radius decides.
+  if (Ak.norm() <= 1e-10 * std::max(1.0, A.norm())) {
+    if (residual_out != nullptr) *residual_out = residual;
+    return iterations;
+  }
   const auto BtP = (B.transpose() * P).eval();
   const auto K = (R + BtP * B).ldlt().solve(BtP * A).eval();
   const MatN closed = A - B * K;

@@ -80,6 +80,7 @@ void Osmc::reset() {
   SlidingModeController::reset();
   h_.setZero();
   Dx0_.setZero();
+  Mx_prev_.setZero();
 }
 
 Eigen::Vector2d Osmc::compute(int k, const Eigen::Vector4d& x) {
@@ -89,9 +90,11 @@ Eigen::Vector2d Osmc::compute(int k, const Eigen::Vector4d& x) {
   if (k == 0) {
     Dx0_ = Dx;
   } else {
-    h_ -= schedule_->M[i - 1] * x_prev_;  // eq. (26), before x_prev_ moves on
+    h_ -= Mx_prev_;  // eq. (26): h(k) = h(k−1) − D (Gd − Hd E − I)(k−1) x(k−1)
   }
-  const Eigen::Vector2d Dd = estimate_disturbance(k, x, Dx);
+  Mx_prev_ = schedule_->M[i] * x;
+  const Eigen::Vector2d Dd =
+      config_.disturbance_estimate ? estimate_disturbance(k, Dx, s.DGd * x) : Eigen::Vector2d::Zero();
   sigma_ = Dx - Dx0_ + h_;  // eq. (25)
   Eigen::Vector2d u = -schedule_->E[i] * x - switching_term(sigma_);  // eq. (42)
   if (config_.law == OsmcLaw::kEquivalent) u -= s.DHd_inv * (sigma_ + Dd);  // eq. (38) + (39)

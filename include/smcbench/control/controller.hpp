@@ -69,10 +69,11 @@ Matrix24 surface_matrix(const Pair& lambda);
 /// D Gd, D Hd, (D Hd)⁻¹ for every step of the error model.
 std::vector<SurfaceStep> build_surface_steps(const ErrorModel& model, const Pair& lambda);
 
-/// Base of the discrete sliding-mode laws: keeps x(k−1), u(k−1) and forms the disturbance
-/// estimate of seed eq. (39), written with its delay (SPEC §4):
+/// Base of the discrete sliding-mode laws: forms the disturbance estimate of seed eq. (39),
+/// written with its delay (SPEC §4):
 ///   D d̂(k) = D x(k) − D Gd(k−1) x(k−1) − D Hd(k−1) u(k−1),  d̂(0) = 0,
-/// which estimates D Hd ρ(k−1). With `disturbance_estimate: false`, d̂ ≡ 0.
+/// which estimates D Hd ρ(k−1). With `disturbance_estimate: false`, d̂ ≡ 0. Of step k−1 it keeps
+/// only D Gd(k−1) x(k−1) (which CSMC's law computes anyway) and u(k−1).
 class SlidingModeController : public Controller {
  public:
   void reset() override;
@@ -83,16 +84,17 @@ class SlidingModeController : public Controller {
   SlidingModeController(ControllerConfig config, std::shared_ptr<const ErrorModel> error_model,
                         std::shared_ptr<const std::vector<SurfaceStep>> surface);
 
-  /// D d̂(k) given D x(k); also stores x(k) as the next step's x(k−1).
-  Eigen::Vector2d estimate_disturbance(int k, const Eigen::Vector4d& x,
-                                       const Eigen::Vector2d& Dx);
-  /// K sw(σ).
+  /// D d̂(k) given D x(k) and D Gd(k) x(k); keeps the latter for step k + 1.
+  Eigen::Vector2d estimate_disturbance(int k, const Eigen::Vector2d& Dx,
+                                       const Eigen::Vector2d& DGdx);
+  /// K sw(σ) (zero without evaluating sw when K = 0).
   Eigen::Vector2d switching_term(const Eigen::Vector2d& sigma) const;
 
   std::shared_ptr<const std::vector<SurfaceStep>> surface_;
   Eigen::Vector2d lambda_;  // diagonal of Λ
   Eigen::Vector2d gain_;    // diagonal of K
-  Eigen::Vector4d x_prev_ = Eigen::Vector4d::Zero();
+  bool has_switching_;      // K ≠ 0
+  Eigen::Vector2d DGdx_prev_ = Eigen::Vector2d::Zero();  // D Gd(k−1) x(k−1)
   Eigen::Vector2d u_prev_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d sigma_ = Eigen::Vector2d::Zero();
 };

@@ -49,6 +49,7 @@ class Osmc final : public SlidingModeController {
   std::shared_ptr<const OsmcSchedule> schedule_;
   Eigen::Vector2d h_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d Dx0_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d Mx_prev_ = Eigen::Vector2d::Zero();  // D (Gd − Hd E − I)(k−1) x(k−1)
 };
 
 }  // namespace smcbench
