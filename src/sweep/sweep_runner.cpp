@@ -10,6 +10,7 @@
 
 #include "smcbench/control/controller_set.hpp"
 #include "smcbench/io/csv_writer.hpp"
+#include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
 
@@ -77,6 +78,8 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
       slot.parameters = sampler.sample(i);
       try {
         const Scenario run_scenario = sampler.apply(slot.parameters);
+        // The load-time support checks make this a guarantee; it names the field if not.
+        validate_scenario(run_scenario, "run " + std::to_string(i));
         ControllerSet own;
         if (sampler.changes_design()) own = design_controllers(run_scenario);
         const ClosedLoop loop(run_scenario, scenario.sweep.seed, static_cast<std::uint64_t>(i));
