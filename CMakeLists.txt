@@ -68,6 +68,7 @@ add_library(smcbench
   src/sweep/sweep_runner.cpp
   src/sweep/statistics.cpp
   src/sweep/sweep_checkpoint.cpp
+  src/report/robustness_compare.cpp
   src/sim/trajectory.cpp
 )
 add_library(smcbench::smcbench ALIAS smcbench)

@@ -67,3 +67,8 @@ add_test(NAME bench.gate_fails_on_slowdown_not_on_noise
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/gate_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/gate_work)
 set_tests_properties(bench.gate_fails_on_slowdown_not_on_noise PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+
+# The robustness regression gate `smcbench compare`.
+add_test(NAME report.compare_flags_the_worse_controller_only
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/compare_test.sh $<TARGET_FILE:smcbench_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compare_work)

@@ -24,6 +24,7 @@
 #include "smcbench/io/atomic_file.hpp"
 #include "smcbench/metrics/metrics.hpp"
 #include "smcbench/model/two_link_arm.hpp"
+#include "smcbench/report/robustness_compare.hpp"
 #include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
@@ -406,6 +407,26 @@ int command_merge(const std::vector<std::string>& dirs, const std::string& out) 
   return kExitOk;
 }
 
+// `smcbench compare BASELINE CANDIDATE [--policy FILE]`: exit 1 on a robustness regression.
+int command_compare(const std::string& baseline, const std::string& candidate,
+                    const std::string& policy_path) {
+  ComparePolicy policy;
+  CompareReport report;
+  try {
+    if (!policy_path.empty()) policy = load_compare_policy(policy_path);
+    report = compare_sweeps(baseline, candidate, policy);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("compare: ") + e.what());
+  }
+  std::cout << report.table();
+  std::size_t regressions = 0;
+  for (const auto& f : report.findings) regressions += f.regression;
+  std::cout << "compare: " << regressions << " regression(s) in " << report.findings.size()
+            << " checks (tolerance " << policy.tolerance * 100 << " %, alpha " << policy.alpha
+            << ")\n";
+  return report.regression() ? 1 : kExitOk;
+}
+
 int run_cli(int argc, char** argv, int rank, int ranks) {
   CLI::App app{"smcbench: benchmark and Monte Carlo robustness suite for sliding-mode control "
                "of a 2-link arm"};
@@ -440,6 +461,12 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   merge->add_option("shards", merge_dirs, "shard output directories")->required();
   merge->add_option("--out", out, "output directory")->required();
 
+  std::string baseline, candidate, policy;
+  auto* compare = app.add_subcommand("compare", "robustness regression gate between two sweep outputs");
+  compare->add_option("baseline", baseline, "baseline sweep directory (or directory of sweeps)")->required();
+  compare->add_option("candidate", candidate, "candidate sweep directory (or directory of sweeps)")->required();
+  compare->add_option("--policy", policy, "YAML policy: tolerance, alpha, metrics, tolerances");
+
   std::vector<double> q{1.0, 1.5}, dq{0.0, 0.0}, tau{0.0, 0.0};
   bool plant = false;
   auto* model = app.add_subcommand("model", "print B, C, G and q̈ of the arm at one state (JSON)");
@@ -461,6 +488,7 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
     if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures);
     if (*sweep) return command_sweep(sweep_cmd, rank, ranks);
     if (*merge) return command_merge(merge_dirs, out);
+    if (*compare) return command_compare(baseline, candidate, policy);
     if (*model) return command_model(scenario_path, sets, q, dq, tau, plant);
   } catch (const ScenarioError& e) {
     if (rank == 0) std::fprintf(stderr, "smcbench: %s\n", e.what());

@@ -58,7 +58,10 @@ double quantile_sorted(const std::vector<double>& sorted, double p) {
   const double h = p * static_cast<double>(sorted.size() - 1);
   const std::size_t i = static_cast<std::size_t>(std::floor(h));
   if (i + 1 >= sorted.size()) return sorted.back();
-  return sorted[i] + (h - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
+  const double fraction = h - static_cast<double>(i);
+  // Exact and equal neighbours return as they are (also keeps ±∞ out of 0·∞).
+  if (fraction == 0.0 || sorted[i + 1] == sorted[i]) return sorted[i];
+  return sorted[i] + fraction * (sorted[i + 1] - sorted[i]);
 }
 
 std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std::uint64_t seed,
@@ -126,6 +129,35 @@ double wilcoxon_signed_rank_p(const std::vector<double>& differences) {
   const double var = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - tie_term / 48.0;
   if (var <= 0.0) return 1.0;
   const double z = std::max(0.0, std::fabs(w_plus - mean) - 0.5) / std::sqrt(var);
+  return std::erfc(z / std::sqrt(2.0));
+}
+
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t na = a.size(), nb = b.size();
+  if (na == 0 || nb == 0) return 1.0;
+  std::vector<std::pair<double, int>> all;
+  for (double x : a) all.emplace_back(x, 0);
+  for (double x : b) all.emplace_back(x, 1);
+  std::sort(all.begin(), all.end());
+  double rank_a = 0.0, tie_term = 0.0;
+  const std::size_t n = all.size();
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && all[j + 1].first == all[i].first) ++j;
+    const double rank = 0.5 * static_cast<double>(i + j) + 1.0;
+    for (std::size_t k = i; k <= j; ++k) {
+      if (all[k].second == 0) rank_a += rank;
+    }
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    i = j + 1;
+  }
+  const double n1 = static_cast<double>(na), n2 = static_cast<double>(nb), nn = n1 + n2;
+  const double u = rank_a - n1 * (n1 + 1.0) / 2.0;
+  const double mean = n1 * n2 / 2.0;
+  const double var = n1 * n2 / 12.0 * ((nn + 1.0) - tie_term / (nn * (nn - 1.0)));
+  if (var <= 0.0) return 1.0;
+  const double z = std::max(0.0, std::fabs(u - mean) - 0.5) / std::sqrt(var);
   return std::erfc(z / std::sqrt(2.0));
 }
 

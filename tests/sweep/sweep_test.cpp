@@ -226,3 +226,21 @@ TEST(Statistics, WilcoxonSignedRankAgainstKnownCases) {
 
 }  // namespace
 }  // namespace smcbench
+
+namespace smcbench {
+namespace {
+
+TEST(Statistics, MannWhitneyAgainstKnownCases) {
+  // Fully separated samples of 10 and 10: U = 0, mean 50, var 175; z = 49.5 / √175.
+  std::vector<double> a, b;
+  for (int i = 0; i < 10; ++i) {
+    a.push_back(i);
+    b.push_back(100 + i);
+  }
+  EXPECT_NEAR(mann_whitney_p(a, b), std::erfc((49.5 / std::sqrt(175.0)) / std::sqrt(2.0)), 1e-12);
+  EXPECT_NEAR(mann_whitney_p(a, a), 1.0, 1e-12);
+  EXPECT_EQ(mann_whitney_p({}, a), 1.0);
+}
+
+}  // namespace
+}  // namespace smcbench

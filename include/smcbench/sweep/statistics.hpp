@@ -30,6 +30,10 @@ std::array<double, 4> bootstrap_intervals(const std::vector<double>& values, std
 /// with continuity correction).
 double wilcoxon_signed_rank_p(const std::vector<double>& differences);
 
+/// Two-sided p-value of the Mann–Whitney U test between two independent samples (average ranks
+/// for ties with the tie-corrected variance, normal approximation with continuity correction).
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);
+
 /// summary.json of a sweep (no timing or host information: bit-identical for any thread count).
 nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t seed);
 

@@ -1,0 +1,284 @@
+#include "smcbench/report/robustness_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "smcbench/metrics/metrics.hpp"
+#include "smcbench/sweep/statistics.hpp"
+#include "smcbench/sweep/sweep_checkpoint.hpp"
+
+namespace smcbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One sweep output read back: runs.csv by controller, plus its manifest.
+struct SweepOutput {
+  std::string dir, scenario, hash;
+  std::vector<std::string> controllers;
+  std::size_t parameter_columns = 0;
+  // controller → rows in run order: status ok?, sampled parameters (as text), metrics
+  struct Row {
+    bool ok;
+    std::string parameters;
+    std::vector<double> metrics;
+  };
+  std::map<std::string, std::vector<Row>> rows;
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+SweepOutput read_sweep(const fs::path& dir) {
+  SweepOutput out;
+  out.dir = dir.string();
+  for (const char* f : {"manifest.json", "runs.csv", "summary.json"}) {
+    if (!fs::exists(dir / f)) {
+      throw std::runtime_error(dir.string() + " is not a sweep output (no " + f + ")");
+    }
+  }
+  nlohmann::json manifest;
+  try {
+    manifest = nlohmann::json::parse(read_text_file((dir / "manifest.json").string()));
+    out.scenario = manifest.at("scenario").at("name").get<std::string>();
+    out.hash = manifest.value("scenario_hash", "");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error((dir / "manifest.json").string() + ": unreadable manifest: " + e.what());
+  }
+  std::ifstream in(dir / "runs.csv");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error((dir / "runs.csv").string() + ": empty");
+  const std::vector<std::string> header = split(line);
+  const auto& names = metric_names();
+  if (header.size() < 3 + kMetricCount || header[0] != "run" || header[1] != "controller" ||
+      header[2] != "status" || header[header.size() - kMetricCount] != names[0]) {
+    throw std::runtime_error((dir / "runs.csv").string() + ": not an smcbench runs.csv");
+  }
+  out.parameter_columns = header.size() - 3 - kMetricCount;
+  std::size_t line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) {
+      throw std::runtime_error((dir / "runs.csv").string() + ":" + std::to_string(line_number) +
+                               ": expected " + std::to_string(header.size()) + " fields");
+    }
+    SweepOutput::Row row;
+    row.ok = cells[2] == "ok";
+    for (std::size_t i = 3; i < 3 + out.parameter_columns; ++i) row.parameters += cells[i] + ",";
+    for (std::size_t m = 0; m < kMetricCount; ++m) {
+      const std::string& c = cells[3 + out.parameter_columns + m];
+      row.metrics.push_back(c.empty() ? NAN : std::strtod(c.c_str(), nullptr));
+    }
+    auto& list = out.rows[cells[1]];
+    if (list.empty()) out.controllers.push_back(cells[1]);
+    list.push_back(std::move(row));
+  }
+  return out;
+}
+
+// A sweep directory, or a directory whose subdirectories are sweep outputs.
+std::vector<SweepOutput> read_set(const std::string& path) {
+  if (!fs::is_directory(path)) throw std::runtime_error(path + " is not a directory");
+  if (fs::exists(fs::path(path) / "manifest.json")) return {read_sweep(path)};
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(path)) {
+    if (e.is_directory() && fs::exists(e.path() / "runs.csv")) dirs.push_back(e.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  if (dirs.empty()) throw std::runtime_error(path + " holds no sweep output (runs.csv, summary.json)");
+  std::vector<SweepOutput> set;
+  for (const auto& d : dirs) set.push_back(read_sweep(d));
+  return set;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return quantile_sorted(v, 0.5);
+}
+
+}  // namespace
+
+ComparePolicy load_compare_policy(const std::string& path) {
+  ComparePolicy policy;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ": the policy must be a map");
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const int line = it->first.Mark().line + 1;
+    const std::string where = path + ":" + std::to_string(line) + ": " + key;
+    try {
+      if (key == "tolerance") {
+        policy.tolerance = it->second.as<double>();
+      } else if (key == "alpha") {
+        policy.alpha = it->second.as<double>();
+      } else if (key == "metrics") {
+        policy.metrics = it->second.as<std::vector<std::string>>();
+      } else if (key == "tolerances") {
+        policy.tolerances = it->second.as<std::map<std::string, double>>();
+      } else {
+        throw std::runtime_error("unknown key (expected tolerance, alpha, metrics, tolerances)");
+      }
+    } catch (const YAML::Exception&) {
+      throw std::runtime_error(where + ": wrong type");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    }
+  }
+  for (const auto& m : policy.metrics) {
+    if (metric_index(m) == kMetricCount) throw std::runtime_error(path + ": metrics: unknown metric '" + m + "'");
+  }
+  for (const auto& [m, t] : policy.tolerances) {
+    if (metric_index(m) == kMetricCount) throw std::runtime_error(path + ": tolerances: unknown metric '" + m + "'");
+    if (!(t >= 0.0)) throw std::runtime_error(path + ": tolerances: " + m + " must be >= 0");
+  }
+  if (!(policy.tolerance >= 0.0)) throw std::runtime_error(path + ": tolerance must be >= 0");
+  if (!(policy.alpha > 0.0 && policy.alpha < 1.0)) throw std::runtime_error(path + ": alpha must be in (0, 1)");
+  return policy;
+}
+
+bool CompareReport::regression() const {
+  return std::any_of(findings.begin(), findings.end(), [](const CompareFinding& f) { return f.regression; });
+}
+
+std::string CompareReport::table() const {
+  std::string out;
+  char line[320];
+  std::snprintf(line, sizeof(line), "%-22s %-20s %-18s %12s %12s %9s %9s  %-18s %s\n", "scenario",
+                "controller", "check", "baseline", "candidate", "change", "p", "test", "verdict");
+  out += line;
+  for (const auto& f : findings) {
+    std::snprintf(line, sizeof(line), "%-22s %-20s %-18s %12.5g %12.5g %+8.1f%% %9.2g  %-18s %s\n",
+                  f.scenario.c_str(), f.controller.c_str(), f.check.c_str(), f.baseline,
+                  f.candidate, 100.0 * f.change, f.p, f.test.c_str(),
+                  f.regression ? "REGRESSION" : "ok");
+    out += line;
+  }
+  for (const auto& w : warnings) out += "warning: " + w + "\n";
+  return out;
+}
+
+CompareReport compare_sweeps(const std::string& baseline, const std::string& candidate,
+                             const ComparePolicy& policy) {
+  const std::vector<SweepOutput> base_set = read_set(baseline), cand_set = read_set(candidate);
+  CompareReport report;
+  bool any = false;
+  for (const SweepOutput& b : base_set) {
+    const auto c_it = std::find_if(cand_set.begin(), cand_set.end(),
+                                   [&](const SweepOutput& c) { return c.scenario == b.scenario; });
+    if (c_it == cand_set.end()) {
+      report.warnings.push_back("scenario " + b.scenario + " is only in the baseline");
+      continue;
+    }
+    const SweepOutput& c = *c_it;
+    if (b.hash != c.hash) {
+      report.warnings.push_back("scenario " + b.scenario +
+                                ": the two sweeps ran different scenario files (hash " + b.hash +
+                                " vs " + c.hash + "); compared anyway");
+    }
+    for (const std::string& controller : b.controllers) {
+      if (c.rows.count(controller) == 0) {
+        report.warnings.push_back(b.scenario + ": controller " + controller + " is only in the baseline");
+        continue;
+      }
+      any = true;
+      const auto& br = b.rows.at(controller);
+      const auto& cr = c.rows.at(controller);
+      // Paired when both sweeps sampled the same plants run by run.
+      bool paired = br.size() == cr.size();
+      for (std::size_t i = 0; paired && i < br.size(); ++i) paired = br[i].parameters == cr[i].parameters;
+
+      // Failure rate: the candidate's interval wholly above the baseline's.
+      auto failures = [](const std::vector<SweepOutput::Row>& rows) {
+        std::int64_t n = 0;
+        for (const auto& r : rows) n += !r.ok;
+        return n;
+      };
+      const std::int64_t bf = failures(br), cf = failures(cr);
+      const auto bci = clopper_pearson(bf, static_cast<std::int64_t>(br.size()));
+      const auto cci = clopper_pearson(cf, static_cast<std::int64_t>(cr.size()));
+      CompareFinding f;
+      f.scenario = b.scenario;
+      f.controller = controller;
+      f.check = "failure_rate";
+      f.baseline = static_cast<double>(bf) / static_cast<double>(br.size());
+      f.candidate = static_cast<double>(cf) / static_cast<double>(cr.size());
+      f.change = f.candidate - f.baseline;
+      f.p = NAN;
+      f.test = "clopper-pearson";
+      f.regression = cci.first > bci.second;
+      report.findings.push_back(f);
+
+      for (const std::string& metric : policy.metrics) {
+        const std::size_t m = metric_index(metric);
+        const double tol = policy.tolerances.count(metric) ? policy.tolerances.at(metric) : policy.tolerance;
+        // A null settling time means "never settled": it counts as +∞, the worst value.
+        const bool null_is_worst = metric.rfind("settling_time", 0) == 0;
+        auto value = [&](const SweepOutput::Row& r) {
+          const double v = r.metrics[m];
+          return std::isnan(v) && null_is_worst ? INFINITY : v;
+        };
+        std::vector<double> bv, cv, diffs;
+        for (const auto& r : br) if (r.ok && !std::isnan(value(r))) bv.push_back(value(r));
+        for (const auto& r : cr) if (r.ok && !std::isnan(value(r))) cv.push_back(value(r));
+        if (paired) {
+          for (std::size_t i = 0; i < br.size(); ++i) {
+            if (!br[i].ok || !cr[i].ok) continue;
+            const double x = value(br[i]), y = value(cr[i]);
+            if (std::isnan(x) || std::isnan(y)) continue;
+            diffs.push_back(x == y ? 0.0 : y - x);
+          }
+        }
+        CompareFinding g;
+        g.scenario = b.scenario;
+        g.controller = controller;
+        g.check = metric;
+        if (bv.empty() || cv.empty()) {
+          report.warnings.push_back(b.scenario + "/" + controller + "/" + metric + ": no ok runs on one side");
+          continue;
+        }
+        g.baseline = median_of(bv);
+        g.candidate = median_of(cv);
+        const double scale = std::max(std::fabs(g.baseline), 1e-12);
+        g.change = g.candidate == g.baseline ? 0.0 : (g.candidate - g.baseline) / scale;
+        if (paired) {
+          g.test = "wilcoxon (paired)";
+          g.p = wilcoxon_signed_rank_p(diffs);
+        } else {
+          g.test = "mann-whitney";
+          g.p = mann_whitney_p(bv, cv);
+        }
+        g.regression = g.change > tol && g.p < policy.alpha;
+        report.findings.push_back(g);
+      }
+    }
+  }
+  for (const SweepOutput& c : cand_set) {
+    if (std::none_of(base_set.begin(), base_set.end(), [&](const SweepOutput& b) { return b.scenario == c.scenario; })) {
+      report.warnings.push_back("scenario " + c.scenario + " is only in the candidate");
+    }
+  }
+  if (!any) throw std::runtime_error("no scenario and controller common to " + baseline + " and " + candidate);
+  return report;
+}
+
+}  // namespace smcbench
