@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(SQLite3 REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 if(SMCBENCH_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -69,6 +70,8 @@ add_library(smcbench
   src/sweep/statistics.cpp
   src/sweep/sweep_checkpoint.cpp
   src/report/robustness_compare.cpp
+  src/report/history_db.cpp
+  src/report/report_data.cpp
   src/sim/trajectory.cpp
 )
 add_library(smcbench::smcbench ALIAS smcbench)
@@ -78,7 +81,7 @@ target_include_directories(smcbench PUBLIC
 target_include_directories(smcbench PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(smcbench
   PUBLIC Eigen3::Eigen
-  PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp OpenMP::OpenMP_CXX)
+  PUBLIC nlohmann_json::nlohmann_json PRIVATE yaml-cpp OpenMP::OpenMP_CXX SQLite::SQLite3)
 target_compile_options(smcbench PRIVATE ${SMCBENCH_WARNING_FLAGS})
 target_compile_definitions(smcbench PRIVATE
   SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")

@@ -16,19 +16,24 @@ except ImportError as error:  # pragma: no cover - depends on the machine
     sys.exit(f"plot_simulation.py: {error}; install python3-matplotlib and python3-numpy")
 
 
+def read_trajectory(path):
+    """A trajectory.csv as a numpy record array (columns by name)."""
+    return np.genfromtxt(path, delimiter=",", names=True)
+
+
 def load(directory):
     with open(os.path.join(directory, "metrics.json"), encoding="utf-8") as f:
         metrics = json.load(f)
     runs = {}
     for name in metrics["controllers"]:
-        path = os.path.join(directory, name, "trajectory.csv")
-        runs[name] = np.genfromtxt(path, delimiter=",", names=True)
+        runs[name] = read_trajectory(os.path.join(directory, name, "trajectory.csv"))
     return metrics, runs
 
 
-def overlay(directory, runs):
-    out = os.path.join(directory, "figures")
+def PAPER_FIGURES_OVERLAY(runs, out, prefix=""):
+    """Fig. 2-9, every run of `runs` ({name: trajectory}) overlaid; returns the PNG paths."""
     os.makedirs(out, exist_ok=True)
+    paths = []
     for stem, column, label, reference in style.PAPER_FIGURES:
         fig, ax = plt.subplots(figsize=(5.5, 3.2), layout="constrained")
         if reference is not None:
@@ -40,7 +45,14 @@ def overlay(directory, runs):
         ax.set_ylabel(label)
         ax.set_title(f"Fig. {stem[3]}: {column}")
         ax.legend()
-        style.save_atomically(fig, os.path.join(out, stem + ".png"))
+        path = os.path.join(out, prefix + stem + ".png")
+        style.save_atomically(fig, path)
+        paths.append(path)
+    return paths
+
+
+def overlay(directory, runs):
+    PAPER_FIGURES_OVERLAY(runs, os.path.join(directory, "figures"))
 
 
 def panels(directory, runs):

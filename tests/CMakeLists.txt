@@ -24,6 +24,8 @@ target_link_libraries(control_test PRIVATE ${SLICOT_LIBRARY} ${LAPACK_LIBRARIES}
 smcbench_test(metrics_test metrics/metrics_test.cpp)
 smcbench_test(scenario_test scenario/scenario_loader_test.cpp)
 smcbench_test(sweep_test sweep/sweep_test.cpp)
+smcbench_test(report_test report/history_db_test.cpp)
+target_link_libraries(report_test PRIVATE SQLite::SQLite3)
 
 # The hot paths, compiled again with Eigen's run-time allocation check and assertions on, plus a
 # counting operator new: the per-step control law and the closed loop must not allocate.
@@ -31,7 +33,7 @@ get_target_property(_smcbench_sources smcbench SOURCES)
 list(TRANSFORM _smcbench_sources PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(allocation_test control/allocation_test.cpp ${_smcbench_sources})
 target_include_directories(allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX GTest::gtest_main)
+target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
   SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
 target_compile_options(allocation_test PRIVATE -UNDEBUG)
@@ -72,3 +74,9 @@ set_tests_properties(bench.gate_fails_on_slowdown_not_on_noise PROPERTIES SKIP_R
 add_test(NAME report.compare_flags_the_worse_controller_only
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/compare_test.sh $<TARGET_FILE:smcbench_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compare_work)
+
+# `smcbench report` end to end, and the page in headless Chromium (skipped, saying so, without it).
+add_test(NAME report.renders_html_markdown_and_history
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh $<TARGET_FILE:smcbench_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_work)
+set_tests_properties(report.renders_html_markdown_and_history PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")

@@ -29,14 +29,14 @@ ensure_packages() {
 }
 
 # What building the library and the CLI needs.
-BUILD_PACKAGES=(cmake make g++ libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+BUILD_PACKAGES=(cmake make g++ git libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev
                 librandom123-dev)
 # Figures (matplotlib from Debian, run with /usr/bin/python3).
 FIGURE_PACKAGES=(python3 python3-matplotlib python3-numpy)
 # The test suite: GoogleTest, and SLICOT (Fortran, with LAPACK/BLAS) as the independent DARE
 # reference; Google Benchmark for the benchmark target; Open MPI for the two-rank sweep test.
 TEST_PACKAGES=(libgtest-dev libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortran
-               openmpi-bin libopenmpi-dev python3-scipy libbenchmark-tools)
+               openmpi-bin libopenmpi-dev python3-scipy libbenchmark-tools chromium)
 
 # configure_and_build PRESET [cmake -D options…]: quiet unless something fails.
 configure_and_build() {

@@ -24,6 +24,7 @@
 #include "smcbench/io/atomic_file.hpp"
 #include "smcbench/metrics/metrics.hpp"
 #include "smcbench/model/two_link_arm.hpp"
+#include "smcbench/report/report_data.hpp"
 #include "smcbench/report/robustness_compare.hpp"
 #include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sim/closed_loop.hpp"
@@ -121,7 +122,7 @@ int command_model(const std::string& scenario_path, const std::vector<std::strin
 }
 
 int command_simulate(const std::string& scenario_path, const std::vector<std::string>& sets,
-                     const std::string& out, bool figures) {
+                     const std::string& out, bool figures, long long run) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario = load(scenario_path, sets);
   check_output_directory(out);
@@ -133,8 +134,9 @@ int command_simulate(const std::string& scenario_path, const std::vector<std::st
     throw UsageError(std::string("cannot design the controllers: ") + e.what());
   }
 
-  // Every controller on the same plant and the same random draws (run 0 of the sweep seed).
-  const ClosedLoop loop(scenario, scenario.sweep.seed, 0);
+  // Every controller on the same plant and the same random draws (run `run` of the sweep seed).
+  if (run < 0) throw UsageError("--run must be >= 0");
+  const ClosedLoop loop(scenario, scenario.sweep.seed, static_cast<std::uint64_t>(run));
   nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
   std::vector<std::pair<std::string, std::string>> csv_files;
   for (const auto& prototype : set.prototypes) {
@@ -407,6 +409,47 @@ int command_merge(const std::vector<std::string>& dirs, const std::string& out) 
   return kExitOk;
 }
 
+// `smcbench report RUN_DIR… --out REPORT_DIR [--history DB]`: data from C++, then the renderer.
+int command_report(const std::vector<std::string>& dirs, const std::string& out,
+                   const std::string& history, const std::string& self) {
+  const auto start = std::chrono::steady_clock::now();
+  check_output_directory(out);
+  const std::string python = find_plotting_python();
+  // Built in a sibling directory and moved into place at the end: a failed or killed report
+  // leaves the previous one whole.
+  const fs::path target = fs::absolute(out);
+  const fs::path partial = target.string() + ".partial";
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  ReportInputs inputs;
+  inputs.run_dirs = dirs;
+  inputs.out_dir = partial.string();
+  inputs.history_path = history;
+  inputs.smcbench_path = self;
+  std::vector<std::string> scenarios;
+  try {
+    scenarios = prepare_report_data(inputs);
+  } catch (const std::runtime_error& e) {
+    fs::remove_all(partial, ec);
+    throw UsageError(std::string("report: ") + e.what());
+  }
+  const std::string script = (data_dir() / "reports" / "render_report.py").string();
+  if (run_process({python, script, partial.string()}, false) != 0) {
+    throw std::runtime_error("the report renderer " + script + " failed (partial output in " +
+                             partial.string() + ")");
+  }
+  const fs::path old = target.string() + ".old";
+  fs::remove_all(old, ec);
+  if (fs::exists(target)) fs::rename(target, old);
+  fs::rename(partial, target);
+  fs::remove_all(old, ec);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "report: %zu scenarios -> %s/index.html, %s/report.md (%.1f s)\n",
+               scenarios.size(), out.c_str(), out.c_str(), seconds);
+  return kExitOk;
+}
+
 // `smcbench compare BASELINE CANDIDATE [--policy FILE]`: exit 1 on a robustness regression.
 int command_compare(const std::string& baseline, const std::string& candidate,
                     const std::string& policy_path) {
@@ -443,6 +486,8 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   simulate->add_option("--out", out, "output directory")->required();
   simulate->add_option("--set", sets, "override a scenario field, PATH=VALUE (repeatable)");
   simulate->add_flag("--no-figures", no_figures, "skip the PNG figures");
+  long long simulate_run = 0;
+  simulate->add_option("--run", simulate_run, "use the random draws of this sweep run (replays)");
 
   SweepCommand sweep_cmd;
   auto* sweep = app.add_subcommand("sweep", "the Monte Carlo robustness sweep of a scenario");
@@ -460,6 +505,13 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   auto* merge = app.add_subcommand("merge", "combine the shard directories of a sweep");
   merge->add_option("shards", merge_dirs, "shard output directories")->required();
   merge->add_option("--out", out, "output directory")->required();
+
+  std::vector<std::string> report_dirs;
+  std::string history_path;
+  auto* report = app.add_subcommand("report", "the nightly robustness report of sweep outputs");
+  report->add_option("runs", report_dirs, "sweep output directories (or directories of them)")->required();
+  report->add_option("--out", out, "report directory (index.html, report.md)")->required();
+  report->add_option("--history", history_path, "SQLite history database to append to and plot");
 
   std::string baseline, candidate, policy;
   auto* compare = app.add_subcommand("compare", "robustness regression gate between two sweep outputs");
@@ -485,7 +537,8 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   }
 
   try {
-    if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures);
+    if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures, simulate_run);
+    if (*report) return command_report(report_dirs, out, history_path, argv[0]);
     if (*sweep) return command_sweep(sweep_cmd, rank, ranks);
     if (*merge) return command_merge(merge_dirs, out);
     if (*compare) return command_compare(baseline, candidate, policy);

@@ -1,0 +1,43 @@
+// The nightly history: an SQLite database of sweep summaries (one entry per scenario per night).
+//
+// Schema version 1 (PRAGMA user_version): entries(id, created_at, git_revision, scenario,
+// scenario_hash, seed, runs, wall_time_s), controller_stats(entry_id, controller, count, ok,
+// diverged, failure_rate, failure_lo, failure_hi), metric_stats(entry_id, controller, metric, n,
+// mean, std, min, p5, p50, p95, max). WAL journal and a busy timeout make concurrent appends
+// safe; every append is one transaction, so a killed writer leaves the database as it was.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+struct sqlite3;
+
+namespace smcbench {
+
+constexpr int kHistorySchemaVersion = 1;
+
+class HistoryDb {
+ public:
+  /// Opens (creating or migrating) the database. @throws std::runtime_error naming the file for
+  /// a corrupt database, a newer schema than this build knows, or an unwritable path.
+  explicit HistoryDb(const std::string& path);
+  ~HistoryDb();
+  HistoryDb(const HistoryDb&) = delete;
+  HistoryDb& operator=(const HistoryDb&) = delete;
+
+  /// Appends one sweep (its manifest.json and summary.json) in a single transaction; returns the
+  /// entry id.
+  long long append(const nlohmann::json& manifest, const nlohmann::json& summary);
+
+  /// The last `limit` entries of `scenario`, oldest first, with failure rates and the p50 of
+  /// every metric per controller.
+  nlohmann::json recent(const std::string& scenario, int limit = 30) const;
+
+ private:
+  void execute(const std::string& sql) const;
+  std::string path_;
+  ::sqlite3* db_ = nullptr;
+};
+
+}  // namespace smcbench

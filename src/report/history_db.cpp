@@ -1,0 +1,211 @@
+#include "smcbench/report/history_db.hpp"
+
+#include <sqlite3.h>
+
+#include <ctime>
+#include <stdexcept>
+
+namespace smcbench {
+namespace {
+
+// A prepared statement that finalises itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql, const std::string& path) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw std::runtime_error(path + ": " + sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), -1, SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, long long v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind_real(int i, const nlohmann::json& v) {
+    if (v.is_number()) {
+      sqlite3_bind_double(stmt_, i, v.get<double>());
+    } else {
+      sqlite3_bind_null(stmt_, i);
+    }
+    return *this;
+  }
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw std::runtime_error(std::string("history database: ") + sqlite3_errmsg(db_));
+  }
+  void reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  nlohmann::json column(int i) const {
+    switch (sqlite3_column_type(stmt_, i)) {
+      case SQLITE_INTEGER: return sqlite3_column_int64(stmt_, i);
+      case SQLITE_FLOAT: return sqlite3_column_double(stmt_, i);
+      case SQLITE_TEXT: return std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt_, i)));
+      default: return nullptr;
+    }
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+constexpr const char* kSchemaV1 = R"SQL(
+CREATE TABLE entries(
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  created_at TEXT NOT NULL,
+  git_revision TEXT, scenario TEXT NOT NULL, scenario_hash TEXT, seed INTEGER, runs INTEGER,
+  wall_time_s REAL);
+CREATE INDEX entries_by_scenario ON entries(scenario, id);
+CREATE TABLE controller_stats(
+  entry_id INTEGER NOT NULL REFERENCES entries(id), controller TEXT NOT NULL,
+  count INTEGER, ok INTEGER, diverged INTEGER, failure_rate REAL, failure_lo REAL, failure_hi REAL,
+  PRIMARY KEY(entry_id, controller));
+CREATE TABLE metric_stats(
+  entry_id INTEGER NOT NULL REFERENCES entries(id), controller TEXT NOT NULL, metric TEXT NOT NULL,
+  n INTEGER, mean REAL, std REAL, min REAL, p5 REAL, p50 REAL, p95 REAL, max REAL,
+  PRIMARY KEY(entry_id, controller, metric));
+PRAGMA user_version = 1;
+)SQL";
+
+}  // namespace
+
+void HistoryDb::execute(const std::string& sql) const {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string message = error != nullptr ? error : "unknown error";
+    sqlite3_free(error);
+    throw std::runtime_error(path_ + ": " + message);
+  }
+}
+
+HistoryDb::HistoryDb(const std::string& path) : path_(path) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "cannot open";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error(path + ": " + message);
+  }
+  sqlite3_busy_timeout(db_, 30000);  // another nightly job may be appending
+  try {
+    execute("PRAGMA journal_mode = WAL;");
+    execute("PRAGMA foreign_keys = ON;");
+    Statement version(db_, "PRAGMA user_version;", path);
+    version.step();
+    const long long v = version.column(0).get<long long>();
+    if (v > kHistorySchemaVersion) {
+      throw std::runtime_error("schema version " + std::to_string(v) +
+                               " is newer than this build's " + std::to_string(kHistorySchemaVersion) +
+                               "; use a newer smcbench");
+    }
+    if (v == 0) {
+      // Migrations run in one exclusive transaction: two first-time writers cannot both create.
+      execute("BEGIN IMMEDIATE;");
+      Statement again(db_, "PRAGMA user_version;", path);
+      again.step();
+      if (again.column(0).get<long long>() == 0) {
+        try {
+          execute(kSchemaV1);
+        } catch (...) {
+          execute("ROLLBACK;");
+          throw;
+        }
+      }
+      execute("COMMIT;");
+    }
+  } catch (const std::runtime_error& e) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind(path, 0) == 0 ? what : path + ": " + what);
+  }
+}
+
+HistoryDb::~HistoryDb() { sqlite3_close(db_); }
+
+long long HistoryDb::append(const nlohmann::json& manifest, const nlohmann::json& summary) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  execute("BEGIN IMMEDIATE;");
+  try {
+    Statement entry(db_,
+                    "INSERT INTO entries(created_at, git_revision, scenario, scenario_hash, seed, "
+                    "runs, wall_time_s) VALUES (?, ?, ?, ?, ?, ?, ?);",
+                    path_);
+    entry.bind(1, std::string(stamp))
+        .bind(2, manifest.value("git_revision", std::string("unknown")))
+        .bind(3, manifest.at("scenario").at("name").get<std::string>())
+        .bind(4, manifest.value("scenario_hash", std::string("")))
+        .bind(5, manifest.at("seed").get<long long>())
+        .bind(6, manifest.at("runs").get<long long>())
+        .bind_real(7, manifest.value("wall_time_s", nlohmann::json()));
+    entry.step();
+    const long long id = sqlite3_last_insert_rowid(db_);
+    Statement controller(db_,
+                         "INSERT INTO controller_stats VALUES (?, ?, ?, ?, ?, ?, ?, ?);", path_);
+    Statement metric(db_, "INSERT INTO metric_stats VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?);", path_);
+    for (const auto& [name, c] : summary.at("controllers").items()) {
+      controller.bind(1, id).bind(2, name).bind(3, c.at("count").get<long long>())
+          .bind(4, c.at("ok").get<long long>()).bind(5, c.at("diverged").get<long long>())
+          .bind_real(6, c.at("failure_rate")).bind_real(7, c.at("failure_rate_ci95")[0])
+          .bind_real(8, c.at("failure_rate_ci95")[1]);
+      controller.step();
+      controller.reset();
+      for (const auto& [m, s] : c.at("metrics").items()) {
+        metric.bind(1, id).bind(2, name).bind(3, m).bind(4, s.at("n").get<long long>());
+        int column = 5;
+        for (const char* k : {"mean", "std", "min", "p5", "p50", "p95", "max"}) metric.bind_real(column++, s.at(k));
+        metric.step();
+        metric.reset();
+      }
+    }
+    execute("COMMIT;");
+    return id;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+nlohmann::json HistoryDb::recent(const std::string& scenario, int limit) const {
+  nlohmann::json out = nlohmann::json::array();
+  Statement entries(db_,
+                    "SELECT id, created_at, git_revision, scenario_hash, runs, wall_time_s FROM "
+                    "(SELECT * FROM entries WHERE scenario = ? ORDER BY id DESC LIMIT ?) ORDER BY id;",
+                    path_);
+  entries.bind(1, scenario).bind(2, static_cast<long long>(limit));
+  Statement controllers(db_, "SELECT controller, failure_rate, failure_lo, failure_hi FROM controller_stats WHERE entry_id = ?;", path_);
+  Statement metrics(db_, "SELECT controller, metric, p50 FROM metric_stats WHERE entry_id = ?;", path_);
+  while (entries.step()) {
+    nlohmann::json e = {{"id", entries.column(0)}, {"created_at", entries.column(1)},
+                        {"git_revision", entries.column(2)}, {"scenario_hash", entries.column(3)},
+                        {"runs", entries.column(4)}, {"wall_time_s", entries.column(5)},
+                        {"controllers", nlohmann::json::object()}};
+    controllers.bind(1, e["id"].get<long long>());
+    while (controllers.step()) {
+      e["controllers"][controllers.column(0).get<std::string>()] = {
+          {"failure_rate", controllers.column(1)}, {"failure_ci95", {controllers.column(2), controllers.column(3)}},
+          {"p50", nlohmann::json::object()}};
+    }
+    controllers.reset();
+    metrics.bind(1, e["id"].get<long long>());
+    while (metrics.step()) {
+      e["controllers"][metrics.column(0).get<std::string>()]["p50"][metrics.column(1).get<std::string>()] = metrics.column(2);
+    }
+    metrics.reset();
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace smcbench

@@ -1,0 +1,217 @@
+#include "smcbench/report/report_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "smcbench/control/controller_set.hpp"
+#include "smcbench/io/atomic_file.hpp"
+#include "smcbench/metrics/metrics.hpp"
+#include "smcbench/report/history_db.hpp"
+#include "smcbench/scenario/scenario_loader.hpp"
+#include "smcbench/scenario/scenario_schema.hpp"
+#include "smcbench/sim/closed_loop.hpp"
+#include "smcbench/sweep/parameter_sampler.hpp"
+#include "smcbench/sweep/sweep_checkpoint.hpp"
+
+namespace smcbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool is_sweep(const fs::path& d) {
+  return fs::exists(d / "manifest.json") && fs::exists(d / "runs.csv") && fs::exists(d / "summary.json");
+}
+
+std::vector<fs::path> sweep_dirs(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> dirs;
+  for (const auto& input : inputs) {
+    if (!fs::is_directory(input)) throw std::runtime_error(input + " is not a directory");
+    if (is_sweep(input)) {
+      dirs.emplace_back(input);
+      continue;
+    }
+    std::vector<fs::path> inside;
+    for (const auto& e : fs::directory_iterator(input)) {
+      if (e.is_directory() && is_sweep(e.path())) inside.push_back(e.path());
+    }
+    if (inside.empty()) {
+      throw std::runtime_error(input + " is not a sweep output (manifest.json, runs.csv, "
+                               "summary.json) and holds none");
+    }
+    std::sort(inside.begin(), inside.end());
+    dirs.insert(dirs.end(), inside.begin(), inside.end());
+  }
+  return dirs;
+}
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", v);
+  return buffer;
+}
+
+// Every controller of `scenario` on run `run`'s plant and draws; trajectories as CSV text.
+std::vector<std::pair<std::string, Trajectory>> simulate_all(const Scenario& scenario,
+                                                              std::uint64_t run) {
+  const ControllerSet set = design_controllers(scenario);
+  const ClosedLoop loop(scenario, scenario.sweep.seed, run);
+  std::vector<std::pair<std::string, Trajectory>> out;
+  for (const auto& p : set.prototypes) {
+    auto c = p->clone();
+    Trajectory t;
+    loop.run(*c, t);
+    out.emplace_back(c->name(), std::move(t));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> prepare_report_data(const ReportInputs& inputs) {
+  const std::vector<fs::path> dirs = sweep_dirs(inputs.run_dirs);
+  // Read and check everything before writing anything.
+  struct Input {
+    fs::path dir;
+    nlohmann::json manifest, summary;
+    Scenario scenario;
+  };
+  std::vector<Input> sweeps;
+  for (const auto& d : dirs) {
+    Input in;
+    in.dir = d;
+    try {
+      in.manifest = nlohmann::json::parse(read_text_file((d / "manifest.json").string()));
+      in.summary = nlohmann::json::parse(read_text_file((d / "summary.json").string()));
+      in.scenario = load_scenario_text(in.manifest.at("scenario").dump(), (d / "manifest.json").string());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(d.string() + ": not a readable sweep output: " + e.what());
+    }
+    sweeps.push_back(std::move(in));
+  }
+  std::unique_ptr<HistoryDb> history;
+  if (!inputs.history_path.empty()) history = std::make_unique<HistoryDb>(inputs.history_path);
+
+  std::vector<std::string> written;
+  std::set<std::string> names;
+  for (Input& in : sweeps) {
+    std::string name = in.scenario.name;
+    for (int i = 2; names.count(name) != 0; ++i) name = in.scenario.name + "_" + std::to_string(i);
+    names.insert(name);
+    const fs::path out = fs::path(inputs.out_dir) / "data" / name;
+    make_directories((out / "nominal").string());
+    make_directories((out / "worst").string());
+    for (const char* f : {"summary.json", "runs.csv", "manifest.json"}) {
+      write_file_atomically((out / f).string(), read_text_file((in.dir / f).string()));
+    }
+    write_file_atomically((out / "scenario.json").string(), scenario_to_json(in.scenario).dump(2) + "\n");
+
+    // The nominal run: the scenario as written, without the sweep's perturbations (run 0 draws).
+    for (const auto& [controller, t] : simulate_all(in.scenario, 0)) {
+      write_file_atomically((out / "nominal" / (controller + ".csv")).string(), trajectory_to_csv(t));
+    }
+
+    nlohmann::ordered_json meta = {{"name", name}, {"scenario", in.scenario.name},
+                                   {"source", in.dir.string()}};
+    const ParameterSampler sampler(in.scenario);
+    meta["columns"] = sampler.columns();
+    meta["sampler"] = in.manifest["scenario"]["sweep"]["sampler"];
+    // Heat-map axes: a grid sweep over exactly two parameters.
+    nlohmann::ordered_json grid = nullptr;
+    if (in.scenario.sweep.sampler == Sampler::kGrid && in.scenario.sweep.parameters.size() == 2) {
+      grid = nlohmann::ordered_json::array();
+      for (const auto& p : in.scenario.sweep.parameters) {
+        nlohmann::ordered_json values = nlohmann::ordered_json::array();
+        for (const auto& row : p.values) values.push_back(row[0]);
+        // A vector field's heat-map axis is its first element.
+        Scenario copy = in.scenario;
+        const bool vector = find_numeric_field(copy, p.path).size > 1;
+        grid.push_back({{"path", p.path}, {"column", vector ? p.path + ".0" : p.path}, {"values", values}});
+      }
+    }
+    meta["grid"] = grid;
+
+    // Worst ok run per controller by ss_max_err_q1, and the replay lines of diverged runs.
+    const std::string scenario_file = (out / "scenario.json").string();
+    auto replay = [&](std::int64_t run) {
+      const std::vector<double> values = sampler.sample(run);
+      std::string line = inputs.smcbench_path + " simulate " + scenario_file + " --run " +
+                         std::to_string(run) + " --out replay_" + std::to_string(run);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        line += " --set " + sampler.columns()[i] + "=" + number(values[i]);
+      }
+      return line;
+    };
+    const std::size_t metric = metric_index("ss_max_err_q1");
+    nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
+    // runs.csv holds every metric; find the worst rows without re-running the sweep.
+    const std::string runs_text = read_text_file((in.dir / "runs.csv").string());
+    std::map<std::string, std::pair<std::int64_t, double>> worst;
+    std::map<std::string, std::vector<std::int64_t>> diverged;
+    {
+      std::size_t pos = runs_text.find('\n') + 1;
+      const std::size_t metric_column = 3 + sampler.columns().size() + metric;
+      while (pos < runs_text.size()) {
+        const std::size_t end = runs_text.find('\n', pos);
+        const std::string line = runs_text.substr(pos, end - pos);
+        pos = end == std::string::npos ? runs_text.size() : end + 1;
+        std::vector<std::string> cells;
+        std::size_t start = 0;
+        while (true) {
+          const std::size_t comma = line.find(',', start);
+          cells.push_back(line.substr(start, comma - start));
+          if (comma == std::string::npos) break;
+          start = comma + 1;
+        }
+        if (cells.size() <= metric_column) continue;
+        const std::int64_t run = std::stoll(cells[0]);
+        if (cells[2] != "ok") {
+          diverged[cells[1]].push_back(run);
+          continue;
+        }
+        const double v = cells[metric_column].empty() ? NAN : std::strtod(cells[metric_column].c_str(), nullptr);
+        if (std::isfinite(v) && (worst.count(cells[1]) == 0 || v > worst[cells[1]].second)) worst[cells[1]] = {run, v};
+      }
+    }
+    for (const auto& c : in.scenario.controllers) {
+      nlohmann::ordered_json cj = nlohmann::ordered_json::object();
+      if (worst.count(c.name) != 0) {
+        const auto [run, value] = worst[c.name];
+        const Scenario run_scenario = sampler.apply(sampler.sample(run));
+        for (const auto& [controller, t] : simulate_all(run_scenario, static_cast<std::uint64_t>(run))) {
+          if (controller == c.name) {
+            write_file_atomically((out / "worst" / (controller + ".csv")).string(), trajectory_to_csv(t));
+          }
+        }
+        nlohmann::ordered_json params = nlohmann::ordered_json::object();
+        const auto values = sampler.sample(run);
+        for (std::size_t i = 0; i < values.size(); ++i) params[sampler.columns()[i]] = values[i];
+        cj["worst"] = {{"run", run}, {"metric", "ss_max_err_q1"}, {"value", value},
+                       {"parameters", params}, {"replay", replay(run)}};
+      }
+      nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+      for (std::int64_t run : diverged[c.name]) {
+        if (lines.size() >= 50) break;
+        lines.push_back({{"run", run}, {"replay", replay(run)}});
+      }
+      cj["diverged_replays"] = lines;
+      controllers[c.name] = cj;
+    }
+    meta["controllers"] = controllers;
+    write_file_atomically((out / "report.json").string(), meta.dump(2) + "\n");
+
+    if (history) {
+      history->append(in.manifest, in.summary);
+      write_file_atomically((out / "history.json").string(), history->recent(in.scenario.name).dump(2) + "\n");
+    }
+    written.push_back(name);
+  }
+  return written;
+}
+
+}  // namespace smcbench

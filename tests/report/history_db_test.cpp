@@ -1,0 +1,91 @@
+// The history database: append and read back, schema versioning, bad files, concurrent writers.
+#include "smcbench/report/history_db.hpp"
+
+#include <sqlite3.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+namespace smcbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_db(const char* name) {
+  const fs::path p = fs::temp_directory_path() / (std::string("smcbench_history_") + name + "_" +
+                                                  std::to_string(::getpid()) + ".sqlite");
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+  return p.string();
+}
+
+nlohmann::json manifest(const std::string& scenario) {
+  return {{"git_revision", "abc"}, {"scenario", {{"name", scenario}}}, {"scenario_hash", "h"},
+          {"seed", 7}, {"runs", 10}, {"wall_time_s", 1.5}};
+}
+
+nlohmann::json summary(double failure, double p50) {
+  nlohmann::json metric = {{"n", 9}, {"mean", p50}, {"std", 0.1}, {"min", 0.0}, {"p5", 0.0},
+                           {"p50", p50}, {"p95", 1.0}, {"max", 2.0}};
+  return {{"controllers",
+           {{"csmc", {{"count", 10}, {"ok", 9}, {"diverged", 1}, {"failure_rate", failure},
+                      {"failure_rate_ci95", {0.0, 0.4}},
+                      {"metrics", {{"rmse_q1", metric}, {"settling_time_q1", {{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"min", nullptr}, {"p5", nullptr}, {"p50", nullptr}, {"p95", nullptr}, {"max", nullptr}}}}}}}}}};
+}
+
+TEST(HistoryDb, AppendsAndReadsBackTheLastEntriesOldestFirst) {
+  const std::string path = temp_db("append");
+  HistoryDb db(path);
+  for (int i = 0; i < 35; ++i) db.append(manifest("nightly"), summary(0.01 * i, 0.5 + i));
+  db.append(manifest("other"), summary(0.5, 9.0));
+  const nlohmann::json recent = db.recent("nightly");
+  ASSERT_EQ(recent.size(), 30u);
+  EXPECT_DOUBLE_EQ(recent.front()["controllers"]["csmc"]["failure_rate"].get<double>(), 0.05);
+  EXPECT_DOUBLE_EQ(recent.back()["controllers"]["csmc"]["p50"]["rmse_q1"].get<double>(), 34.5);
+  EXPECT_TRUE(recent.back()["controllers"]["csmc"]["p50"]["settling_time_q1"].is_null());
+  EXPECT_EQ(db.recent("other").size(), 1u);
+  EXPECT_EQ(db.recent("missing").size(), 0u);
+}
+
+TEST(HistoryDb, ReopeningKeepsTheDataAndTheSchema) {
+  const std::string path = temp_db("reopen");
+  { HistoryDb(path).append(manifest("s"), summary(0.1, 1.0)); }
+  HistoryDb again(path);
+  EXPECT_EQ(again.recent("s").size(), 1u);
+}
+
+TEST(HistoryDb, ANewerSchemaOrACorruptFileIsAClearError) {
+  const std::string newer = temp_db("newer");
+  { HistoryDb db(newer); }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(newer.c_str(), &raw), SQLITE_OK);
+  sqlite3_exec(raw, "PRAGMA user_version = 99;", nullptr, nullptr, nullptr);
+  sqlite3_close(raw);
+  try {
+    HistoryDb db(newer);
+    FAIL() << "opened a newer schema";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 99 is newer"), std::string::npos) << e.what();
+  }
+  const std::string corrupt = temp_db("corrupt");
+  std::ofstream(corrupt) << "this is not an SQLite database, just text that is long enough to look like a header.........";
+  EXPECT_THROW(HistoryDb{corrupt}, std::runtime_error);
+}
+
+TEST(HistoryDb, TwoWritersAppendingAtOnceLoseNothing) {
+  const std::string path = temp_db("concurrent");
+  { HistoryDb db(path); }
+  auto writer = [&] {
+    HistoryDb db(path);
+    for (int i = 0; i < 20; ++i) db.append(manifest("c"), summary(0.0, 1.0));
+  };
+  std::thread a(writer), b(writer);
+  a.join();
+  b.join();
+  EXPECT_EQ(HistoryDb(path).recent("c", 100).size(), 40u);
+}
+
+}  // namespace
+}  // namespace smcbench
