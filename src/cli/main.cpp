@@ -424,6 +424,7 @@ int command_report(const std::vector<std::string>& dirs, const std::string& out,
   ReportInputs inputs;
   inputs.run_dirs = dirs;
   inputs.out_dir = partial.string();
+  inputs.final_dir = target.string();
   inputs.history_path = history;
   inputs.smcbench_path = self;
   std::vector<std::string> scenarios;

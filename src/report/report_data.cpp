@@ -137,7 +137,8 @@ std::vector<std::string> prepare_report_data(const ReportInputs& inputs) {
     meta["grid"] = grid;
 
     // Worst ok run per controller by ss_max_err_q1, and the replay lines of diverged runs.
-    const std::string scenario_file = (out / "scenario.json").string();
+    const fs::path final_root = inputs.final_dir.empty() ? fs::path(inputs.out_dir) : fs::path(inputs.final_dir);
+    const std::string scenario_file = (final_root / "data" / name / "scenario.json").string();
     auto replay = [&](std::int64_t run) {
       const std::vector<double> values = sampler.sample(run);
       std::string line = inputs.smcbench_path + " simulate " + scenario_file + " --run " +

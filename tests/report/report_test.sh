@@ -28,8 +28,26 @@ grep -q "most robust" "$work/report/verdict.txt"
 grep -o 'src="[^"]*"' "$work/report/index.html" | cut -d'"' -f2 | while read -r img; do
   [ -s "$work/report/$img" ] || { echo "missing image $img"; exit 1; }
 done
-# A replay line reproduces its run's divergence.
-line=$(grep -o "[^ ]*smcbench simulate [^\`]*--run [0-9]*[^\`]*" "$work/report/report.md" | grep -m1 inertia || true)
+# A replay line reproduces its run's divergence (same time as in the sweep).
+replay=$(/usr/bin/python3 -c "
+import json, sys
+m = json.load(open('$work/report/data/inertia_sweep/report.json'))
+for c, v in m['controllers'].items():
+    if v['diverged_replays']:
+        print(c, v['diverged_replays'][0]['run'], v['diverged_replays'][0]['replay']); break")
+if [ -n "$replay" ]; then
+  read -r controller run command <<< "$replay"
+  (cd "$work" && eval "$command --no-figures" 2>/dev/null)
+  /usr/bin/python3 - "$work" "$controller" "$run" <<'PY'
+import json, sys
+work, controller, run = sys.argv[1], sys.argv[2], int(sys.argv[3])
+summary = json.load(open(f"{work}/report/data/inertia_sweep/summary.json"))
+expected = [d for d in summary["controllers"][controller]["diverged_runs"] if d["run"] == run][0]
+got = json.load(open(f"{work}/replay_{run}/metrics.json"))["controllers"][controller]
+assert got["status"] == "diverged", got["status"]
+assert got["diverged_at"] == expected["diverged_at"], (got["diverged_at"], expected["diverged_at"])
+PY
+fi
 # Bad input: not a run directory → exit 2, nothing written.
 set +e
 "$bin" report "$work/does_not_exist" --out "$work/bad_report" 2>/dev/null; rc=$?
