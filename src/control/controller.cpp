@@ -22,6 +22,8 @@ std::vector<SurfaceStep> build_surface_steps(const ErrorModel& model, const Pair
     steps[k].DGd = D * model.steps[k].Gd;
     steps[k].DHd = D * model.steps[k].Hd;
     steps[k].DHd_inv = steps[k].DHd.inverse();
+    steps[k].DHd_inv_DHd_prev =
+        k == 0 ? Eigen::Matrix2d::Zero() : Eigen::Matrix2d(steps[k].DHd_inv * steps[k - 1].DHd);
   }
   return steps;
 }

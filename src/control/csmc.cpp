@@ -18,9 +18,18 @@ Eigen::Vector2d Csmc::compute(int k, const Eigen::Vector4d& x) {
   const SurfaceStep& s = (*surface_)[static_cast<std::size_t>(k)];
   const Eigen::Vector2d Dx = apply_surface(lambda_, x);
   const Eigen::Vector2d DGdx = s.DGd * x;
-  const Eigen::Vector2d Dd = estimate_disturbance(k, Dx, DGdx);
-  sigma_ = Dx;                                                          // eq. (20)
-  const Eigen::Vector2d u = -s.DHd_inv * (DGdx + Dd) - switching_term(sigma_);  // eq. (24)
+  sigma_ = Dx;  // eq. (20)
+  // eq. (24) with the estimate (39): u = −(D Hd)⁻¹ (D Gd x + D x − D Gd(k−1) x(k−1))
+  //                                     + (D Hd)⁻¹ D Hd(k−1) u(k−1) − K sw(σ),
+  // the u(k−1) term kept apart so that it is the only link from one step to the next.
+  Eigen::Vector2d u;
+  if (config_.disturbance_estimate && k > 0) {
+    u = s.DHd_inv_DHd_prev * u_prev_ - s.DHd_inv * (DGdx + Dx - DGdx_prev_);
+  } else {
+    u = -s.DHd_inv * DGdx;
+  }
+  DGdx_prev_ = DGdx;
+  u -= switching_term(sigma_);
   u_prev_ = u;
   return u;
 }

@@ -56,6 +56,7 @@ struct SurfaceStep {
   Matrix24 DGd;             ///< D Gd(k)
   Eigen::Matrix2d DHd;      ///< D Hd(k) = Te B(qd)⁻¹, invertible
   Eigen::Matrix2d DHd_inv;  ///< (D Hd(k))⁻¹
+  Eigen::Matrix2d DHd_inv_DHd_prev;  ///< (D Hd(k))⁻¹ D Hd(k−1) (zero at k = 0)
 };
 
 /// D x for D = [Λ, I] with Λ = diag(lambda).
