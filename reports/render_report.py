@@ -344,9 +344,20 @@ def verdict(scenarios):
     parts = []
     for name, summary, history in scenarios:
         rates = {c: s["failure_rate"] for c, s in summary["controllers"].items()}
-        best = min(rates, key=rates.get)
-        ranked = ", ".join(f"{c} {100 * r:.1f} %" for c, r in sorted(rates.items(), key=lambda kv: kv[1]))
-        text = f"{name}: most robust {best} (failure rates {ranked})."
+
+        def ss_error(c):
+            v = summary["controllers"][c]["metrics"]["ss_max_err_q1"]["p50"]
+            return float("inf") if v is None else v
+
+        # Lowest failure rate first; ties broken by the median joint-1 steady-state error.
+        order = sorted(rates, key=lambda c: (rates[c], ss_error(c)))
+        best = order[0]
+        ranked = ", ".join(f"{c} {100 * rates[c]:.1f} %" for c in order)
+        tied = [c for c in order if rates[c] == rates[best]]
+        why = ("lowest failure rate" if len(tied) == 1 else
+               f"failure rate tied with {', '.join(tied[1:])}, lower median joint-1 steady-state "
+               f"error {fmt(ss_error(best))} rad")
+        text = f"{name}: most robust {best} ({why}; failure rates {ranked})."
         if len(history) >= 2:
             prev, last = history[-2], history[-1]
             worse = []

@@ -539,7 +539,12 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
 
   try {
     if (*simulate) return command_simulate(scenario_path, sets, out, !no_figures, simulate_run);
-    if (*report) return command_report(report_dirs, out, history_path, argv[0]);
+    if (*report) {
+      // Replay lines name this binary by its absolute path, so they run from anywhere.
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      return command_report(report_dirs, out, history_path, ec ? std::string(argv[0]) : self.string());
+    }
     if (*sweep) return command_sweep(sweep_cmd, rank, ranks);
     if (*merge) return command_merge(merge_dirs, out);
     if (*compare) return command_compare(baseline, candidate, policy);
