@@ -340,6 +340,44 @@ def scenario_section(page, root, name):
     return summary, history
 
 
+TREND_BENCHMARKS = ["BM_Step_csmc", "BM_Step_osmc_equivalent", "BM_Dare_sda",
+                    "BM_ClosedLoopRun_csmc", "BM_PlantOnlyRun", "BM_Sweep/threads:2/real_time"]
+
+
+def benchmark_section(page, root):
+    data = load_json(os.path.join(root, "data", "benchmarks.json"))
+    if not data:
+        return
+    page.heading("Benchmarks", 2)
+    page.para("Medians of tonight's short benchmark run (bench/run). These machines are shared: "
+              "read ratios between benchmarks of the same run, and trends, not single numbers.")
+    rows = [[name, fmt(b["cpu_time"], 4), fmt(b["real_time"], 4), b["time_unit"]]
+            for name, b in sorted(data["current"].items())]
+    page.table(["benchmark", "CPU time", "wall time", "unit"], rows)
+    history = data.get("history", [])
+    if len(history) >= 1:
+        figs = os.path.join(root, "figures")
+        os.makedirs(figs, exist_ok=True)
+        fig, ax = plt.subplots(figsize=(7, 3.5), layout="constrained")
+        x = np.arange(len(history))
+        for i, name in enumerate(TREND_BENCHMARKS):
+            ys = [h["benchmarks"].get(name, {}).get("cpu_time_ns") for h in history]
+            ys = np.array([np.nan if y is None else y for y in ys], dtype=float)
+            if np.all(np.isnan(ys)):
+                continue
+            first = ys[np.isfinite(ys)][0]
+            ax.plot(x, ys / first, "o-", color=style.COLORS[i % len(style.COLORS)], label=name)
+        ax.axhline(1.25, color="k", linestyle=":", linewidth=0.8, label="+25 % (gate threshold)")
+        ax.set_xticks(x, [h["created_at"][5:16] for h in history], rotation=45, fontsize=7)
+        ax.set_xlabel("benchmark run (UTC)")
+        ax.set_ylabel("CPU time / first run [-]")
+        ax.set_title(f"benchmark trends over the last {len(history)} runs")
+        ax.legend(fontsize=7)
+        path = os.path.join(figs, "benchmark_trends.png")
+        style.save_atomically(fig, path)
+        page.images([path])
+
+
 def verdict(scenarios):
     parts = []
     for name, summary, history in scenarios:
@@ -376,7 +414,7 @@ def main(argv):
     if len(argv) != 2:
         sys.exit("usage: render_report.py REPORT_DIR")
     root = argv[1]
-    names = sorted(d for d in os.listdir(os.path.join(root, "data"))
+    names = sorted(d for d in os.listdir(os.path.join(root, "data"))  # one folder per scenario
                    if os.path.isdir(os.path.join(root, "data", d)))
     page = Page(root)
     page.heading("smcbench robustness report", 1)
@@ -384,6 +422,7 @@ def main(argv):
     for name in names:
         summary, history = scenario_section(page, root, name)
         scenarios.append((name, summary, history))
+    benchmark_section(page, root)
     text = verdict(scenarios)
     page.html.insert(1, f'<p class="verdict">{html.escape(text)}</p>')
     page.md.insert(1, text + "\n")

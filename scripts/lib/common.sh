@@ -35,8 +35,10 @@ BUILD_PACKAGES=(cmake make g++ git libeigen3-dev libyaml-cpp-dev nlohmann-json3-
 FIGURE_PACKAGES=(python3 python3-matplotlib python3-numpy)
 # The test suite: GoogleTest, and SLICOT (Fortran, with LAPACK/BLAS) as the independent DARE
 # reference; Google Benchmark for the benchmark target; Open MPI for the two-rank sweep test.
-TEST_PACKAGES=(libgtest-dev libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortran
-               openmpi-bin libopenmpi-dev python3-scipy libbenchmark-tools chromium)
+# The benchmarks: Google Benchmark, and SLICOT as the reference DARE solver beside ours.
+BENCH_PACKAGES=(libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortran)
+TEST_PACKAGES=(libgtest-dev "${BENCH_PACKAGES[@]}" openmpi-bin libopenmpi-dev python3-scipy
+               libbenchmark-tools chromium)
 
 # configure_and_build PRESET [cmake -D options…]: quiet unless something fails.
 configure_and_build() {

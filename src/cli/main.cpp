@@ -411,7 +411,8 @@ int command_merge(const std::vector<std::string>& dirs, const std::string& out) 
 
 // `smcbench report RUN_DIR… --out REPORT_DIR [--history DB]`: data from C++, then the renderer.
 int command_report(const std::vector<std::string>& dirs, const std::string& out,
-                   const std::string& history, const std::string& self) {
+                   const std::string& history, const std::string& benchmarks,
+                   const std::string& self) {
   const auto start = std::chrono::steady_clock::now();
   check_output_directory(out);
   const std::string python = find_plotting_python();
@@ -427,6 +428,7 @@ int command_report(const std::vector<std::string>& dirs, const std::string& out,
   inputs.final_dir = target.string();
   inputs.history_path = history;
   inputs.smcbench_path = self;
+  inputs.benchmarks_path = benchmarks;
   std::vector<std::string> scenarios;
   try {
     scenarios = prepare_report_data(inputs);
@@ -513,6 +515,9 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   report->add_option("runs", report_dirs, "sweep output directories (or directories of them)")->required();
   report->add_option("--out", out, "report directory (index.html, report.md)")->required();
   report->add_option("--history", history_path, "SQLite history database to append to and plot");
+  std::string benchmarks_path;
+  report->add_option("--benchmarks", benchmarks_path,
+                     "Google Benchmark JSON (bench/run) to show and record in the history");
 
   std::string baseline, candidate, policy;
   auto* compare = app.add_subcommand("compare", "robustness regression gate between two sweep outputs");
@@ -543,7 +548,8 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
       // Replay lines name this binary by its absolute path, so they run from anywhere.
       std::error_code ec;
       const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-      return command_report(report_dirs, out, history_path, ec ? std::string(argv[0]) : self.string());
+      return command_report(report_dirs, out, history_path, benchmarks_path,
+                            ec ? std::string(argv[0]) : self.string());
     }
     if (*sweep) return command_sweep(sweep_cmd, rank, ranks);
     if (*merge) return command_merge(merge_dirs, out);

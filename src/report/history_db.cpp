@@ -77,6 +77,28 @@ CREATE TABLE metric_stats(
 PRAGMA user_version = 1;
 )SQL";
 
+constexpr const char* kMigrationV2 = R"SQL(
+CREATE TABLE benchmarks(
+  id INTEGER PRIMARY KEY AUTOINCREMENT, created_at TEXT NOT NULL, git_revision TEXT,
+  name TEXT NOT NULL, real_time_ns REAL, cpu_time_ns REAL, items_per_second REAL);
+CREATE INDEX benchmarks_by_time ON benchmarks(created_at, name);
+PRAGMA user_version = 2;
+)SQL";
+
+std::string utc_now() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return stamp;
+}
+
+double to_ns(double value, const std::string& unit) {
+  if (unit == "us") return value * 1e3;
+  if (unit == "ms") return value * 1e6;
+  if (unit == "s") return value * 1e9;
+  return value;
+}
+
 }  // namespace
 
 void HistoryDb::execute(const std::string& sql) const {
@@ -107,18 +129,19 @@ HistoryDb::HistoryDb(const std::string& path) : path_(path) {
                                " is newer than this build's " + std::to_string(kHistorySchemaVersion) +
                                "; use a newer smcbench");
     }
-    if (v == 0) {
-      // Migrations run in one exclusive transaction: two first-time writers cannot both create.
+    if (v < kHistorySchemaVersion) {
+      // Migrations run in one exclusive transaction, re-reading the version inside it, so two
+      // first-time writers cannot both migrate.
       execute("BEGIN IMMEDIATE;");
-      Statement again(db_, "PRAGMA user_version;", path);
-      again.step();
-      if (again.column(0).get<long long>() == 0) {
-        try {
-          execute(kSchemaV1);
-        } catch (...) {
-          execute("ROLLBACK;");
-          throw;
-        }
+      try {
+        Statement again(db_, "PRAGMA user_version;", path);
+        again.step();
+        const long long current = again.column(0).get<long long>();
+        if (current < 1) execute(kSchemaV1);
+        if (current < 2) execute(kMigrationV2);
+      } catch (...) {
+        execute("ROLLBACK;");
+        throw;
       }
       execute("COMMIT;");
     }
@@ -133,16 +156,14 @@ HistoryDb::HistoryDb(const std::string& path) : path_(path) {
 HistoryDb::~HistoryDb() { sqlite3_close(db_); }
 
 long long HistoryDb::append(const nlohmann::json& manifest, const nlohmann::json& summary) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  const std::string stamp = utc_now();
   execute("BEGIN IMMEDIATE;");
   try {
     Statement entry(db_,
                     "INSERT INTO entries(created_at, git_revision, scenario, scenario_hash, seed, "
                     "runs, wall_time_s) VALUES (?, ?, ?, ?, ?, ?, ?);",
                     path_);
-    entry.bind(1, std::string(stamp))
+    entry.bind(1, stamp)
         .bind(2, manifest.value("git_revision", std::string("unknown")))
         .bind(3, manifest.at("scenario").at("name").get<std::string>())
         .bind(4, manifest.value("scenario_hash", std::string("")))
@@ -204,6 +225,57 @@ nlohmann::json HistoryDb::recent(const std::string& scenario, int limit) const {
     }
     metrics.reset();
     out.push_back(e);
+  }
+  return out;
+}
+
+int HistoryDb::append_benchmarks(const nlohmann::json& output, const std::string& git_revision) {
+  const std::string stamp = utc_now();
+  const auto& list = output.at("benchmarks");
+  bool has_medians = false;
+  for (const auto& b : list) has_medians = has_medians || b.value("aggregate_name", "") == "median";
+  execute("BEGIN IMMEDIATE;");
+  try {
+    Statement insert(db_, "INSERT INTO benchmarks(created_at, git_revision, name, real_time_ns, "
+                          "cpu_time_ns, items_per_second) VALUES (?, ?, ?, ?, ?, ?);", path_);
+    int count = 0;
+    for (const auto& b : list) {
+      const bool median = b.value("aggregate_name", "") == "median";
+      if (has_medians ? !median : b.value("run_type", "iteration") != "iteration") continue;
+      const std::string unit = b.value("time_unit", "ns");
+      insert.bind(1, stamp).bind(2, git_revision).bind(3, b.value("run_name", b.at("name").get<std::string>()))
+          .bind_real(4, to_ns(b.at("real_time").get<double>(), unit))
+          .bind_real(5, to_ns(b.at("cpu_time").get<double>(), unit))
+          .bind_real(6, b.value("items_per_second", nlohmann::json()));
+      insert.step();
+      insert.reset();
+      ++count;
+    }
+    execute("COMMIT;");
+    return count;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+nlohmann::json HistoryDb::recent_benchmarks(int limit) const {
+  nlohmann::json out = nlohmann::json::array();
+  Statement runs(db_, "SELECT created_at, git_revision FROM (SELECT DISTINCT created_at, git_revision "
+                      "FROM benchmarks ORDER BY created_at DESC LIMIT ?) ORDER BY created_at;", path_);
+  runs.bind(1, static_cast<long long>(limit));
+  Statement rows(db_, "SELECT name, real_time_ns, cpu_time_ns FROM benchmarks WHERE created_at = ? "
+                      "AND git_revision = ?;", path_);
+  while (runs.step()) {
+    nlohmann::json run = {{"created_at", runs.column(0)}, {"git_revision", runs.column(1)},
+                          {"benchmarks", nlohmann::json::object()}};
+    rows.bind(1, run["created_at"].get<std::string>()).bind(2, run["git_revision"].is_string() ? run["git_revision"].get<std::string>() : std::string());
+    while (rows.step()) {
+      run["benchmarks"][rows.column(0).get<std::string>()] = {{"real_time_ns", rows.column(1)},
+                                                              {"cpu_time_ns", rows.column(2)}};
+    }
+    rows.reset();
+    out.push_back(run);
   }
   return out;
 }

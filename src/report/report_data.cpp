@@ -94,8 +94,35 @@ std::vector<std::string> prepare_report_data(const ReportInputs& inputs) {
     }
     sweeps.push_back(std::move(in));
   }
+  nlohmann::json benchmarks;
+  if (!inputs.benchmarks_path.empty()) {
+    try {
+      benchmarks = nlohmann::json::parse(read_text_file(inputs.benchmarks_path));
+      if (!benchmarks.contains("benchmarks")) throw std::runtime_error("no \"benchmarks\" list");
+    } catch (const std::exception& e) {
+      throw std::runtime_error(inputs.benchmarks_path + ": not Google Benchmark JSON: " + e.what());
+    }
+  }
   std::unique_ptr<HistoryDb> history;
   if (!inputs.history_path.empty()) history = std::make_unique<HistoryDb>(inputs.history_path);
+  if (!benchmarks.is_null()) {
+    nlohmann::json current = nlohmann::json::object();
+    bool has_medians = false;
+    for (const auto& b : benchmarks["benchmarks"]) has_medians = has_medians || b.value("aggregate_name", "") == "median";
+    for (const auto& b : benchmarks["benchmarks"]) {
+      if (has_medians ? b.value("aggregate_name", "") != "median" : b.value("run_type", "iteration") != "iteration") continue;
+      current[b.value("run_name", b["name"].get<std::string>())] = {
+          {"real_time", b["real_time"]}, {"cpu_time", b["cpu_time"]}, {"time_unit", b.value("time_unit", "ns")}};
+    }
+    nlohmann::json out = {{"current", current}, {"history", nlohmann::json::array()}};
+    if (history) {
+      const std::string revision = sweeps.empty() ? "unknown" : sweeps.front().manifest.value("git_revision", "unknown");
+      history->append_benchmarks(benchmarks, revision);
+      out["history"] = history->recent_benchmarks();
+    }
+    make_directories((fs::path(inputs.out_dir) / "data").string());
+    write_file_atomically((fs::path(inputs.out_dir) / "data" / "benchmarks.json").string(), out.dump(2) + "\n");
+  }
 
   std::vector<std::string> written;
   std::set<std::string> names;

@@ -89,3 +89,50 @@ TEST(HistoryDb, TwoWritersAppendingAtOnceLoseNothing) {
 
 }  // namespace
 }  // namespace smcbench
+
+namespace smcbench {
+namespace {
+
+TEST(HistoryDb, AVersion1DatabaseIsMigratedKeepingItsEntries) {
+  const std::string path = temp_db("migrate");
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+  // The version-1 schema as an older build wrote it, with one entry.
+  const char* v1 = R"SQL(
+    CREATE TABLE entries(id INTEGER PRIMARY KEY AUTOINCREMENT, created_at TEXT NOT NULL,
+      git_revision TEXT, scenario TEXT NOT NULL, scenario_hash TEXT, seed INTEGER, runs INTEGER,
+      wall_time_s REAL);
+    CREATE TABLE controller_stats(entry_id INTEGER NOT NULL, controller TEXT NOT NULL, count INTEGER,
+      ok INTEGER, diverged INTEGER, failure_rate REAL, failure_lo REAL, failure_hi REAL,
+      PRIMARY KEY(entry_id, controller));
+    CREATE TABLE metric_stats(entry_id INTEGER NOT NULL, controller TEXT NOT NULL, metric TEXT NOT NULL,
+      n INTEGER, mean REAL, std REAL, min REAL, p5 REAL, p50 REAL, p95 REAL, max REAL,
+      PRIMARY KEY(entry_id, controller, metric));
+    INSERT INTO entries VALUES (1, '2026-12-01T00:00:00Z', 'old', 'nightly', 'h', 1, 10, 2.0);
+    INSERT INTO controller_stats VALUES (1, 'csmc', 10, 9, 1, 0.1, 0.0, 0.4);
+    PRAGMA user_version = 1;)SQL";
+  ASSERT_EQ(sqlite3_exec(raw, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(raw);
+
+  HistoryDb db(path);
+  ASSERT_EQ(db.recent("nightly").size(), 1u);
+  EXPECT_DOUBLE_EQ(db.recent("nightly")[0]["controllers"]["csmc"]["failure_rate"].get<double>(), 0.1);
+  const nlohmann::json bench = {{"benchmarks",
+                                 {{{"name", "BM_Step_csmc_median"}, {"run_name", "BM_Step_csmc"},
+                                   {"aggregate_name", "median"}, {"run_type", "aggregate"},
+                                   {"real_time", 18.5}, {"cpu_time", 18.4}, {"time_unit", "ns"}},
+                                  {{"name", "BM_Step_csmc"}, {"run_name", "BM_Step_csmc"},
+                                   {"run_type", "iteration"}, {"real_time", 99.0}, {"cpu_time", 99.0},
+                                   {"time_unit", "ns"}},
+                                  {{"name", "BM_Sweep_median"}, {"run_name", "BM_Sweep/threads:1/real_time"},
+                                   {"aggregate_name", "median"}, {"run_type", "aggregate"},
+                                   {"real_time", 230.0}, {"cpu_time", 229.0}, {"time_unit", "ms"}}}}};
+  EXPECT_EQ(db.append_benchmarks(bench, "new"), 2);  // the medians only
+  const nlohmann::json recent = db.recent_benchmarks();
+  ASSERT_EQ(recent.size(), 1u);
+  EXPECT_DOUBLE_EQ(recent[0]["benchmarks"]["BM_Step_csmc"]["cpu_time_ns"].get<double>(), 18.4);
+  EXPECT_DOUBLE_EQ(recent[0]["benchmarks"]["BM_Sweep/threads:1/real_time"]["real_time_ns"].get<double>(), 230e6);
+}
+
+}  // namespace
+}  // namespace smcbench

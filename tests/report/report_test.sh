@@ -12,9 +12,20 @@ rm -rf "$work"; mkdir -p "$work"
 "$bin" sweep "$src/scenarios/grid_mass_disturbance.yaml" --out "$work/sweeps/grid" \
   --set 'sweep.parameters.plant.m2={dist: grid, values: [0.9, 1.5]}' 2>/dev/null
 "$bin" sweep "$src/scenarios/inertia_sweep.yaml" --runs 12 --out "$work/sweeps/inertia" 2>/dev/null
+# A small Google Benchmark JSON, as bench/run writes it, for the benchmark section.
+cat > "$work/bench.json" <<'JSON'
+{"context": {}, "benchmarks": [
+ {"name": "BM_Step_csmc_median", "run_name": "BM_Step_csmc", "run_type": "aggregate",
+  "aggregate_name": "median", "real_time": 18.5, "cpu_time": 18.4, "time_unit": "ns"},
+ {"name": "BM_Dare_sda_median", "run_name": "BM_Dare_sda", "run_type": "aggregate",
+  "aggregate_name": "median", "real_time": 5800, "cpu_time": 5790, "time_unit": "ns"}]}
+JSON
 for night in 1 2; do
-  "$bin" report "$work/sweeps" --out "$work/report" --history "$work/history.sqlite" 2>/dev/null
+  "$bin" report "$work/sweeps" --out "$work/report" --history "$work/history.sqlite" \
+    --benchmarks "$work/bench.json" 2>/dev/null
 done
+grep -q "## Benchmarks" "$work/report/report.md"
+grep -q "benchmark_trends.png" "$work/report/report.md"
 for f in index.html report.md verdict.txt; do
   [ -s "$work/report/$f" ] || { echo "missing $f"; exit 1; }
 done

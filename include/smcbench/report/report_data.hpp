@@ -7,6 +7,7 @@
 //   report.json    worst-run indices and parameters, replay command lines of diverged runs,
 //                  grid axes for heat maps
 //   history.json   the last 30 history entries of the scenario (when a history database is used)
+// and REPORT_DIR/data/benchmarks.json: tonight's benchmark medians and their recorded history.
 #pragma once
 
 #include <string>
@@ -20,6 +21,7 @@ struct ReportInputs {
   std::string final_dir;  ///< where out_dir will be moved (replay lines name it); empty: out_dir
   std::string history_path;  ///< empty: no history
   std::string smcbench_path = "smcbench";  ///< how replay lines name the binary
+  std::string benchmarks_path;  ///< Google Benchmark JSON to show and record; empty: none
 };
 
 /// Writes REPORT_DIR/data/…; returns the scenario directories written, in input order.
