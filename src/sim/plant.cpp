@@ -20,12 +20,29 @@ void Plant::advance(ArmState& y, double t0, double period, int substeps,
     for (int j = 0; j < substeps; ++j) y = rk4_step(f, t0 + j * h, y, h);
     return;
   }
+  // τ_dist is needed at the stage times t, t + h/2 (twice) and t + h of each substep: three
+  // distinct times, and t + h is usually the next substep's t. Each is evaluated once, at exactly
+  // the time rk4_step passes, so the result is bit-identical to evaluating at every stage.
+  const double half = 0.5 * h;
+  double t_start = t0;
+  Eigen::Vector2d d_start = disturbances.deterministic(t_start);
   for (int j = 0; j < substeps; ++j) {
+    const double t = t0 + j * h;
+    if (t != t_start) {
+      t_start = t;
+      d_start = disturbances.deterministic(t);
+    }
+    const double t_mid = t + half, t_end = t + h;
+    const Eigen::Vector2d d_mid = disturbances.deterministic(t_mid);
+    const Eigen::Vector2d d_end = disturbances.deterministic(t_end);
     const Eigen::Vector2d held = tau + disturbances.noise(first_substep + static_cast<std::uint64_t>(j));
-    const auto f = [&](double t, const ArmState& s) {
-      return derivative(s, held + disturbances.deterministic(t));
+    const auto f = [&](double stage_time, const ArmState& s) {
+      const Eigen::Vector2d& d = stage_time == t ? d_start : (stage_time == t_mid ? d_mid : d_end);
+      return derivative(s, held + d);
     };
-    y = rk4_step(f, t0 + j * h, y, h);
+    y = rk4_step(f, t, y, h);
+    t_start = t_end;
+    d_start = d_end;
   }
 }
 
