@@ -38,6 +38,8 @@ TwoLinkArm::TwoLinkArm(const ArmParameters& p) : parameters_(p) {
   e_ = d_ + p.J2;
   g1_ = (p.m1 + m2_) * p.l1 * p.g;
   g2_ = literal ? m2_ * p.l2 : m2_ * p.l2 * p.g;  // seed eq. (5) typo: no g
+  frictionless_ = p.viscous[0] == 0.0 && p.viscous[1] == 0.0 && p.coulomb[0] == 0.0 &&
+                  p.coulomb[1] == 0.0;
 }
 
 Eigen::Matrix2d TwoLinkArm::inertia(const ArmTrig& t) const {
@@ -87,7 +89,8 @@ Eigen::Vector2d TwoLinkArm::forward_dynamics(const Eigen::Vector2d& q, const Eig
                                              const Eigen::Vector2d& tau) const {
   const ArmTrig t(q);
   const Eigen::Matrix2d B = inertia(t);
-  const Eigen::Vector2d rhs = tau - coriolis(t, dq) * dq - gravity(t) - friction(dq);
+  Eigen::Vector2d rhs = tau - coriolis(t, dq) * dq - gravity(t);
+  if (!frictionless_) rhs -= friction(dq);
   // Closed-form 2×2 solve (seed eq. 6).
   const double det = B(0, 0) * B(1, 1) - B(0, 1) * B(1, 0);
   return Eigen::Vector2d(B(1, 1) * rhs[0] - B(0, 1) * rhs[1],

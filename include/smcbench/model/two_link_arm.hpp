@@ -70,6 +70,7 @@ class TwoLinkArm {
   double e_;           // m2 l2² + J2
   double g1_;          // (m1+m2) l1 g
   double g2_;          // m2 l2 g (corrected) or m2 l2 (seed_literal)
+  bool frictionless_;  // no viscous and no Coulomb term (the nominal model, most plants)
 };
 
 }  // namespace smcbench
