@@ -18,6 +18,7 @@
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
 #include "smcbench/sweep/sweep_checkpoint.hpp"
+#include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
 namespace {
@@ -178,32 +179,16 @@ std::vector<std::string> prepare_report_data(const ReportInputs& inputs) {
     const std::size_t metric = metric_index("ss_max_err_q1");
     nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
     // runs.csv holds every metric; find the worst rows without re-running the sweep.
-    const std::string runs_text = read_text_file((in.dir / "runs.csv").string());
     std::map<std::string, std::pair<std::int64_t, double>> worst;
     std::map<std::string, std::vector<std::int64_t>> diverged;
-    {
-      std::size_t pos = runs_text.find('\n') + 1;
-      const std::size_t metric_column = 3 + sampler.columns().size() + metric;
-      while (pos < runs_text.size()) {
-        const std::size_t end = runs_text.find('\n', pos);
-        const std::string line = runs_text.substr(pos, end - pos);
-        pos = end == std::string::npos ? runs_text.size() : end + 1;
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        while (true) {
-          const std::size_t comma = line.find(',', start);
-          cells.push_back(line.substr(start, comma - start));
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-        }
-        if (cells.size() <= metric_column) continue;
-        const std::int64_t run = std::stoll(cells[0]);
-        if (cells[2] != "ok") {
-          diverged[cells[1]].push_back(run);
-          continue;
-        }
-        const double v = cells[metric_column].empty() ? NAN : std::strtod(cells[metric_column].c_str(), nullptr);
-        if (std::isfinite(v) && (worst.count(cells[1]) == 0 || v > worst[cells[1]].second)) worst[cells[1]] = {run, v};
+    for (const RunsCsvRow& row : read_runs_csv((in.dir / "runs.csv").string()).rows) {
+      if (!row.ok) {
+        diverged[row.controller].push_back(row.run);
+        continue;
+      }
+      const double v = row.metrics[metric];
+      if (std::isfinite(v) && (worst.count(row.controller) == 0 || v > worst[row.controller].second)) {
+        worst[row.controller] = {row.run, v};
       }
     }
     for (const auto& c : in.scenario.controllers) {

@@ -14,6 +14,7 @@
 #include "smcbench/metrics/metrics.hpp"
 #include "smcbench/sweep/statistics.hpp"
 #include "smcbench/sweep/sweep_checkpoint.hpp"
+#include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
 namespace {
@@ -34,15 +35,6 @@ struct SweepOutput {
   std::map<std::string, std::vector<Row>> rows;
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::stringstream ss(line);
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
 SweepOutput read_sweep(const fs::path& dir) {
   SweepOutput out;
   out.dir = dir.string();
@@ -59,33 +51,15 @@ SweepOutput read_sweep(const fs::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error((dir / "manifest.json").string() + ": unreadable manifest: " + e.what());
   }
-  std::ifstream in(dir / "runs.csv");
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error((dir / "runs.csv").string() + ": empty");
-  const std::vector<std::string> header = split(line);
-  const auto& names = metric_names();
-  if (header.size() < 3 + kMetricCount || header[0] != "run" || header[1] != "controller" ||
-      header[2] != "status" || header[header.size() - kMetricCount] != names[0]) {
-    throw std::runtime_error((dir / "runs.csv").string() + ": not an smcbench runs.csv");
-  }
-  out.parameter_columns = header.size() - 3 - kMetricCount;
-  std::size_t line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() != header.size()) {
-      throw std::runtime_error((dir / "runs.csv").string() + ":" + std::to_string(line_number) +
-                               ": expected " + std::to_string(header.size()) + " fields");
-    }
+  const RunsCsv csv = read_runs_csv((dir / "runs.csv").string());
+  out.parameter_columns = csv.parameter_columns.size();
+  for (const RunsCsvRow& r : csv.rows) {
     SweepOutput::Row row;
-    row.ok = cells[2] == "ok";
-    for (std::size_t i = 3; i < 3 + out.parameter_columns; ++i) row.parameters += cells[i] + ",";
-    for (std::size_t m = 0; m < kMetricCount; ++m) {
-      const std::string& c = cells[3 + out.parameter_columns + m];
-      row.metrics.push_back(c.empty() ? NAN : std::strtod(c.c_str(), nullptr));
-    }
-    auto& list = out.rows[cells[1]];
-    if (list.empty()) out.controllers.push_back(cells[1]);
+    row.ok = r.ok;
+    row.parameters = r.parameters_text;
+    row.metrics.assign(r.metrics.begin(), r.metrics.end());
+    auto& list = out.rows[r.controller];
+    if (list.empty()) out.controllers.push_back(r.controller);
     list.push_back(std::move(row));
   }
   return out;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -148,6 +150,57 @@ std::string sweep_runs_csv(const SweepResult& result) {
     }
   }
   return out;
+}
+
+namespace {
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+}  // namespace
+
+RunsCsv read_runs_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw std::runtime_error(path + ": cannot read, or empty");
+  const std::vector<std::string> header = split_csv_line(line);
+  const auto& names = metric_names();
+  if (header.size() < 3 + kMetricCount || header[0] != "run" || header[1] != "controller" ||
+      header[2] != "status" || header[header.size() - kMetricCount] != names[0]) {
+    throw std::runtime_error(path + ": not an smcbench runs.csv");
+  }
+  RunsCsv csv;
+  const std::size_t parameters = header.size() - 3 - kMetricCount;
+  csv.parameter_columns.assign(header.begin() + 3, header.begin() + 3 + static_cast<std::ptrdiff_t>(parameters));
+  std::size_t line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != header.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": expected " +
+                               std::to_string(header.size()) + " fields, got " +
+                               std::to_string(cells.size()));
+    }
+    RunsCsvRow row;
+    char* end = nullptr;
+    row.run = std::strtoll(cells[0].c_str(), &end, 10);
+    if (*end != '\0') throw std::runtime_error(path + ":" + std::to_string(line_number) + ": bad run index");
+    row.controller = cells[1];
+    row.ok = cells[2] == "ok";
+    for (std::size_t i = 0; i < parameters; ++i) row.parameters_text += cells[3 + i] + ",";
+    for (std::size_t m = 0; m < kMetricCount; ++m) {
+      const std::string& c = cells[3 + parameters + m];
+      row.metrics[m] = c.empty() ? NAN : std::strtod(c.c_str(), nullptr);
+    }
+    csv.rows.push_back(std::move(row));
+  }
+  return csv;
 }
 
 }  // namespace smcbench
