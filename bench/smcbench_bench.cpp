@@ -22,8 +22,13 @@ Scenario scenario_with(const std::vector<ControllerConfig>& controllers) {
   return s;
 }
 
-// One step of a control law on its precomputed schedule, k cycling over the horizon.
-void step_benchmark(benchmark::State& state, const ControllerConfig& config) {
+// One step of a control law on its precomputed schedule, k cycling over the horizon; `extra(set,
+// k)` runs first in every iteration (a no-op for the plain laws).
+struct NoExtra {
+  void operator()(const ControllerSet&, int) const {}
+};
+template <typename Extra = NoExtra>
+void step_benchmark(benchmark::State& state, const ControllerConfig& config, Extra extra = {}) {
   const Scenario s = scenario_with({config});
   const ControllerSet set = design_controllers(s);
   auto c = set.prototypes[0]->clone();
@@ -31,6 +36,7 @@ void step_benchmark(benchmark::State& state, const ControllerConfig& config) {
   Eigen::Vector4d x(0.1, -0.2, 0.05, 0.3);
   int k = 0;
   for (auto _ : state) {
+    extra(set, k);
     benchmark::DoNotOptimize(x);
     const Eigen::Vector2d u = c->compute(k, x);
     c->record_applied(u);
@@ -71,31 +77,15 @@ void BM_Step_csmc_tanh(benchmark::State& state) {
 // The per-step OSMC law with its DARE and LQR gain solved at that step (gain_schedule per_step
 // computed online instead of from the precomputed schedule).
 void BM_Step_osmc_per_step_dare(benchmark::State& state) {
-  const Scenario s = scenario_with({default_controller("osmc")});
-  const ControllerSet set = design_controllers(s);
-  auto c = set.prototypes[0]->clone();
-  c->reset();
-  const ErrorModel& model = *set.error_model;
   const Eigen::Matrix4d Q = 60.0 * Eigen::Matrix4d::Identity();
   const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
   Eigen::Matrix4d P;
-  Eigen::Vector4d x(0.1, -0.2, 0.05, 0.3);
-  int k = 0;
-  for (auto _ : state) {
-    const ErrorModelStep& step = model.steps[static_cast<std::size_t>(k)];
+  step_benchmark(state, default_controller("osmc"), [&](const ControllerSet& set, int k) {
+    const ErrorModelStep& step = set.error_model->steps[static_cast<std::size_t>(k)];
     solve_dare_4x2(step.Gd, step.Hd, Q, R, P);
     const Matrix24 E = lqr_gain(step.Gd, step.Hd, R, P);
     benchmark::DoNotOptimize(E);
-    const Eigen::Vector2d u = c->compute(k, x);
-    c->record_applied(u);
-    benchmark::DoNotOptimize(u);
-    x[0] += 1e-9;
-    if (++k > s.steps()) {
-      k = 0;
-      c->reset();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  });
 }
 
 // The arm's 4×2 DARE at t = 0, solved by SLICOT SB02OD (the tests' independent reference).
