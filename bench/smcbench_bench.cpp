@@ -22,6 +22,12 @@ Scenario scenario_with(const std::vector<ControllerConfig>& controllers) {
   return s;
 }
 
+// The arm's discrete error model at the start of the reference (qd = [0.2, 0.5], at rest).
+void arm_error_model_at_start(Eigen::Matrix4d& Gd, Matrix42& Hd) {
+  const TwoLinkArm arm{ArmParameters{}};
+  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+}
+
 // One step of a control law on its precomputed schedule, k cycling over the horizon; `extra(set,
 // k)` runs first in every iteration (a no-op for the plain laws).
 struct NoExtra {
@@ -90,10 +96,9 @@ void BM_Step_osmc_per_step_dare(benchmark::State& state) {
 
 // The arm's 4×2 DARE at t = 0, solved by SLICOT SB02OD (the tests' independent reference).
 void BM_Dare_reference(benchmark::State& state) {
-  const TwoLinkArm arm{ArmParameters{}};
   Eigen::Matrix4d Gd;
   Matrix42 Hd;
-  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  arm_error_model_at_start(Gd, Hd);
   const Eigen::MatrixXd A = Gd, B = Hd, Q = 60.0 * Eigen::MatrixXd::Identity(4, 4);
   Eigen::MatrixXd R(2, 2);
   R << 1.0, 0.0, 0.0, 0.5;
@@ -106,10 +111,9 @@ void BM_Dare_reference(benchmark::State& state) {
 }
 
 void BM_LqrGain(benchmark::State& state) {
-  const TwoLinkArm arm{ArmParameters{}};
   Eigen::Matrix4d Gd, P;
   Matrix42 Hd;
-  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  arm_error_model_at_start(Gd, Hd);
   const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
   solve_dare_4x2(Gd, Hd, 60.0 * Eigen::Matrix4d::Identity(), R, P);
   for (auto _ : state) {
@@ -143,10 +147,9 @@ void BM_FiniteHorizon200(benchmark::State& state) {
 }
 
 void BM_Dare_sda(benchmark::State& state) {
-  const TwoLinkArm arm{ArmParameters{}};
   Eigen::Matrix4d Gd, P;
   Matrix42 Hd;
-  discretise_error_model(arm, Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d::Zero(), 0.05, Gd, Hd);
+  arm_error_model_at_start(Gd, Hd);
   const Eigen::Matrix4d Q = 60.0 * Eigen::Matrix4d::Identity();
   const Eigen::Matrix2d R = Eigen::Vector2d(1.0, 0.5).asDiagonal();
   for (auto _ : state) {

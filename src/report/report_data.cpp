@@ -195,12 +195,12 @@ std::vector<std::string> prepare_report_data(const ReportInputs& inputs) {
       nlohmann::ordered_json cj = nlohmann::ordered_json::object();
       if (worst.count(c.name) != 0) {
         const auto [run, value] = worst[c.name];
-        const Scenario run_scenario = sampler.apply(sampler.sample(run));
-        for (const auto& [controller, t] : simulate_all(run_scenario, static_cast<std::uint64_t>(run))) {
-          if (controller == c.name) {
-            write_file_atomically((out / "worst" / (controller + ".csv")).string(), trajectory_to_csv(t));
-          }
-        }
+        // Only this controller is designed and run again (same plant, same draws of run `run`).
+        Scenario run_scenario = sampler.apply(sampler.sample(run));
+        run_scenario.controllers = {c};
+        const auto runs = simulate_all(run_scenario, static_cast<std::uint64_t>(run));
+        write_file_atomically((out / "worst" / (c.name + ".csv")).string(),
+                              trajectory_to_csv(runs.front().second));
         nlohmann::ordered_json params = nlohmann::ordered_json::object();
         const auto values = sampler.sample(run);
         for (std::size_t i = 0; i < values.size(); ++i) params[sampler.columns()[i]] = values[i];

@@ -572,7 +572,8 @@ void check_distribution(const Scenario& s, const ParameterDistribution& d, const
   }
 }
 
-void validate(const Scenario& s, const Locator& where) {
+// Cross-field checks of one scenario (what every sampled run must also satisfy).
+void validate_structure(const Scenario& s, const Locator& where) {
   const SimulationConfig& sim = s.simulation;
   if (sim.sample_time > sim.horizon) {
     where.fail("simulation.sample_time", "Te = " + format_number(sim.sample_time) +
@@ -600,11 +601,13 @@ void validate(const Scenario& s, const Locator& where) {
     }
     if (!names.insert(name).second) where.fail(p, "duplicate controller name '" + name + "'");
   }
-  std::set<std::string> swept;
-  for (const auto& d : s.sweep.parameters) {
-    check_distribution(s, d, where);
-    swept.insert(d.path);
-  }
+}
+
+// A loaded scenario: its structure, and the support of every sweep distribution (a property of
+// the design, checked once at load time, not per sampled run).
+void validate(const Scenario& s, const Locator& where) {
+  validate_structure(s, where);
+  for (const auto& d : s.sweep.parameters) check_distribution(s, d, where);
 }
 
 class JsonWriter final : public FieldVisitor {
@@ -718,7 +721,7 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 
 void validate_scenario(const Scenario& scenario, const std::string& context) {
   Locator locator(context, {});
-  validate(scenario, locator);
+  validate_structure(scenario, locator);
   // Sampled values must also satisfy each field's own bound.
   Scenario copy = scenario;
   for_each_numeric_field(copy, [&](const std::string& p, const NumericField& f) {

@@ -37,7 +37,9 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 Scenario load_scenario_text(const std::string& yaml, const std::string& source,
                             const std::vector<Override>& overrides = {});
 
-/// Checks that a (possibly sampled) scenario is physical; `context` prefixes the message.
+/// Checks that a (possibly sampled) scenario is physical: every field's bound and the cross-field
+/// rules (the sweep's distributions were checked when it was loaded); `context` prefixes the
+/// message.
 /// @throws ScenarioError naming the offending field.
 void validate_scenario(const Scenario& scenario, const std::string& context);
 
