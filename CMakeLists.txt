@@ -69,6 +69,7 @@ add_library(smcbench
   src/sweep/sweep_runner.cpp
   src/sweep/statistics.cpp
   src/sweep/sweep_checkpoint.cpp
+  src/sweep/sweep_directory.cpp
   src/report/robustness_compare.cpp
   src/report/history_db.cpp
   src/report/report_data.cpp

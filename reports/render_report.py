@@ -262,9 +262,10 @@ def scenario_section(page, root, name):
     for c in controllers:
         s = summary["controllers"][c]
         lo, hi = s["failure_rate_ci95"]
-        rows.append([c, s["ok"], s["diverged"], f"{100 * s['failure_rate']:.2f} %",
+        rows.append([c, s["ok"], s["diverged"], s.get("failed", 0), f"{100 * s['failure_rate']:.2f} %",
                      f"[{100 * lo:.2f} %, {100 * hi:.2f} %]"])
-    page.table(["controller", "ok", "diverged", "failure rate", "95 % CI (Clopper–Pearson)"], rows)
+    page.table(["controller", "ok", "diverged", "failed (not designable)", "failure rate",
+                "95 % CI (Clopper–Pearson)"], rows)
 
     page.heading("Paired comparison", 3)
     for pair in summary["pairs"]:
@@ -323,10 +324,10 @@ def scenario_section(page, root, name):
         if not listed:
             continue
         any_diverged = True
-        rows = [[d["run"], fmt(d["diverged_at"])] + [fmt(d["parameters"].get(col)) for col in columns]
-                for d in listed[:10]]
-        page.para(f"{c}: {len(listed)} diverged runs (the first 10):")
-        page.table(["run", "diverged at [s]"] + columns, rows)
+        rows = [[d["run"], d.get("status", "diverged"), fmt(d["diverged_at"])] +
+                [fmt(d["parameters"].get(col)) for col in columns] for d in listed[:10]]
+        page.para(f"{c}: {len(listed)} diverged or failed runs (the first 10):")
+        page.table(["run", "status", "diverged at [s]"] + columns, rows)
         replays = meta["controllers"][c]["diverged_replays"]
         if replays:
             page.para("Replay the first one with:")

@@ -64,6 +64,12 @@ add_test(NAME sweep.resume_and_merge_are_identical
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/resume_test.sh $<TARGET_FILE:smcbench_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_work)
 
+# SIGKILL at random moments and a full disk: never a half-written result, and resume is exact.
+add_test(NAME sweep.survives_sigkill_and_a_full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/kill_test.sh $<TARGET_FILE:smcbench_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_work)
+set_tests_properties(sweep.survives_sigkill_and_a_full_disk PROPERTIES TIMEOUT 600)
+
 # The performance gate itself (bench/gate.py over compare.py) on synthetic slowdowns.
 add_test(NAME bench.gate_fails_on_slowdown_not_on_noise
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/gate_test.sh ${PROJECT_SOURCE_DIR}

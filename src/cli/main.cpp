@@ -1,9 +1,12 @@
-// smcbench: the command line (SPEC §8). Exit codes: 0 success, 1 a check failed, 2 bad input.
+// smcbench: the command line (SPEC §8). Exit codes: 0 success, 1 a check failed, 2 bad input,
+// 3 an output could not be written (disk full, I/O error), 130/143 a sweep interrupted by
+// SIGINT/SIGTERM with its checkpoint written.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <tuple>
 #include <cstdio>
@@ -31,6 +34,7 @@
 #include "smcbench/sweep/parameter_sampler.hpp"
 #include "smcbench/sweep/statistics.hpp"
 #include "smcbench/sweep/sweep_checkpoint.hpp"
+#include "smcbench/sweep/sweep_directory.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -40,6 +44,10 @@ namespace {
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
+constexpr int kExitOutputFailed = 3;
+
+// The work a sweep may ask for without --max-work: RK4 steps over all runs and controllers.
+constexpr double kDefaultMaxWork = 1e11;
 
 // Bad input from the user: message printed, exit code 2.
 struct UsageError : std::runtime_error {
@@ -194,6 +202,8 @@ struct SweepCommand {
   int threads = 1;
   bool progress = false, resume = false;
   std::string shard;  // "i/n"
+  double checkpoint_every = 10.0;  // seconds between checkpoints of a single process
+  double max_work = kDefaultMaxWork;
 };
 
 // The outputs of a complete sweep: runs.csv, summary.json, manifest.json (atomically).
@@ -213,15 +223,24 @@ void write_sweep_outputs(const std::string& out, const Scenario& scenario,
       {"shards", shards},
       {"wall_time_s", seconds}};
   make_directories(out);
+  // The complete checkpoint goes first: until the last output is in place and the checkpoint
+  // removed, the directory reads as unfinished (resumable), never as a mix of old and new files.
+  write_file_atomically((fs::path(out) / "checkpoint.json").string(),
+                        checkpoint_to_text(result, scenario));
   write_file_atomically((fs::path(out) / "runs.csv").string(), sweep_runs_csv(result));
   write_file_atomically((fs::path(out) / "summary.json").string(), summary.dump(2) + "\n");
   write_file_atomically((fs::path(out) / "manifest.json").string(), manifest.dump(2) + "\n");
-  std::error_code ec;
-  fs::remove(fs::path(out) / "checkpoint.json", ec);
+  if (!fs::remove(fs::path(out) / "checkpoint.json")) {
+    throw OutputError("cannot remove " + (fs::path(out) / "checkpoint.json").string());
+  }
   std::string rates;
   for (const auto& [name, c] : summary["controllers"].items()) {
     rates += " " + name + " " + std::to_string(c["diverged"].get<long long>()) + "/" +
-             std::to_string(c["count"].get<long long>()) + " diverged;";
+             std::to_string(c["count"].get<long long>()) + " diverged";
+    if (c["failed"].get<long long>() > 0) {
+      rates += ", " + std::to_string(c["failed"].get<long long>()) + " failed";
+    }
+    rates += ";";
   }
   std::fprintf(stderr, "sweep: %s, %zu runs x %zu controllers in %.1f s (%d threads, %d ranks, %d shards) ->%s %s\n",
                scenario.name.c_str(), result.runs.size(), result.controllers.size(), seconds,
@@ -250,6 +269,24 @@ int command_sweep(SweepCommand cmd, int rank, int ranks) {
   const Scenario scenario = load(cmd.scenario_path, cmd.sets);
   check_output_directory(cmd.out);
   if (cmd.threads < 1) throw UsageError("--threads must be at least 1");
+  if (!(cmd.checkpoint_every > 0.0) || !std::isfinite(cmd.checkpoint_every)) {
+    throw UsageError("--checkpoint-every must be a finite number of seconds > 0");
+  }
+  if (!(cmd.max_work > 0.0)) throw UsageError("--max-work must be > 0");
+  // The work asked for, in RK4 steps: a typo (runs: 1e8, substeps: 1e5) is caught here, not
+  // after a week of CPU.
+  const double work = static_cast<double>(scenario.sweep.runs) *
+                      static_cast<double>(scenario.controllers.size()) * scenario.steps() *
+                      scenario.simulation.substeps;
+  if (work > cmd.max_work) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "%s: the sweep asks for %.3g RK4 steps (runs x controllers x steps x substeps), "
+                  "above the bound %.3g: lower sweep.runs or simulation.substeps, or raise the "
+                  "bound with --max-work",
+                  cmd.scenario_path.c_str(), work, cmd.max_work);
+    throw UsageError(text);
+  }
   try {
     ParameterSampler check(scenario);
     (void)check;
@@ -273,6 +310,15 @@ int command_sweep(SweepCommand cmd, int rank, int ranks) {
   const fs::path checkpoint_path = fs::path(cmd.out) / "checkpoint.json";
   SweepResult known = empty_sweep_result(scenario);
   if (cmd.resume) {
+    if (!fs::exists(checkpoint_path) && sweep_directory_state(cmd.out) == SweepDirectoryState::kFinished) {
+      // Killed after its last output was in place: nothing is left to do, if it is this sweep.
+      const auto manifest = nlohmann::json::parse(read_text_file((fs::path(cmd.out) / "manifest.json").string()), nullptr, false);
+      if (!manifest.is_discarded() && manifest.value("scenario_hash", "") == scenario_hash(scenario)) {
+        std::fprintf(stderr, "sweep: %s is already finished\n", cmd.out.c_str());
+        return kExitOk;
+      }
+      throw UsageError("--resume: " + cmd.out + " holds a finished sweep of another scenario");
+    }
     if (!fs::exists(checkpoint_path)) {
       throw UsageError("--resume: " + checkpoint_path.string() + " does not exist");
     }
@@ -290,6 +336,7 @@ int command_sweep(SweepCommand cmd, int rank, int ranks) {
   options.shard_count = shard_count;
   options.resume = &known;
   options.stop = &g_stop;
+  options.checkpoint_interval = cmd.checkpoint_every;
   if (rank == 0 && (cmd.progress || ::isatty(STDERR_FILENO))) {
     options.progress = [start, last = std::make_shared<double>(-1.0)](std::int64_t done,
                                                                       std::int64_t total) {
@@ -308,13 +355,23 @@ int command_sweep(SweepCommand cmd, int rank, int ranks) {
   const bool single = ranks == 1 && shard_count == 1;
   if (single) {
     make_directories(cmd.out);
+    remove_stale_temporaries(cmd.out);
     options.checkpoint = [&](const SweepResult& partial) {
       write_file_atomically(checkpoint_path.string(), checkpoint_to_text(partial, scenario));
     };
   }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  SweepResult result = run_sweep(scenario, options);
+  SweepResult result;
+  try {
+    result = run_sweep(scenario, options);
+  } catch (const OutputError& e) {
+    if (fs::exists(checkpoint_path)) {
+      throw OutputError(std::string(e.what()) + "; the last checkpoint " + checkpoint_path.string() +
+                        " is kept: continue with --resume once the output can be written");
+    }
+    throw;
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -432,6 +489,9 @@ int command_report(const std::vector<std::string>& dirs, const std::string& out,
   std::vector<std::string> scenarios;
   try {
     scenarios = prepare_report_data(inputs);
+  } catch (const OutputError&) {
+    fs::remove_all(partial, ec);
+    throw;
   } catch (const std::runtime_error& e) {
     fs::remove_all(partial, ec);
     throw UsageError(std::string("report: ") + e.what());
@@ -503,6 +563,11 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   sweep->add_flag("--resume", sweep_cmd.resume, "continue from DIR/checkpoint.json");
   sweep->add_option("--shard", sweep_cmd.shard, "run only shard i of n (i/n); combine with merge");
   sweep->add_option("--set", sweep_cmd.sets, "override a scenario field, PATH=VALUE (repeatable)");
+  sweep->add_option("--checkpoint-every", sweep_cmd.checkpoint_every,
+                    "seconds between checkpoints of a single process (default 10)");
+  sweep->add_option("--max-work", sweep_cmd.max_work,
+                    "the most RK4 steps (runs x controllers x steps x substeps) a sweep may ask "
+                    "for (default 1e11)");
 
   std::vector<std::string> merge_dirs;
   auto* merge = app.add_subcommand("merge", "combine the shard directories of a sweep");
@@ -561,6 +626,9 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   } catch (const UsageError& e) {
     if (rank == 0) std::fprintf(stderr, "smcbench: %s\n", e.what());
     return kExitBadInput;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "smcbench: output failed: %s\n", e.what());
+    return kExitOutputFailed;
   } catch (const std::exception& e) {
     if (rank == 0) std::fprintf(stderr, "smcbench: error: %s\n", e.what());
     return kExitBadInput;

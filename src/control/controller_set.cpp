@@ -6,7 +6,7 @@
 
 namespace smcbench {
 
-ControllerSet design_controllers(const Scenario& scenario) {
+ControllerSet design_controllers(const Scenario& scenario, DesignFailures failures) {
   ControllerSet set;
   const TwoLinkArm nominal(scenario.model);
   const ReferenceTrajectory reference(scenario.reference);
@@ -15,8 +15,12 @@ ControllerSet design_controllers(const Scenario& scenario) {
   for (const ControllerConfig& config : scenario.controllers) {
     try {
       set.prototypes.push_back(make_controller(config, set.error_model));
+      set.design_errors.emplace_back();
     } catch (const std::exception& e) {
-      throw std::runtime_error("controller '" + config.name + "': " + e.what());
+      const std::string reason = "controller '" + config.name + "': " + e.what();
+      if (failures == DesignFailures::kThrow) throw std::runtime_error(reason);
+      set.prototypes.push_back(nullptr);
+      set.design_errors.push_back(reason);
     }
   }
   return set;

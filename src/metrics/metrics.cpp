@@ -159,9 +159,8 @@ MetricValues compute_metrics(const Trajectory& trajectory, const SimulationConfi
 
 nlohmann::ordered_json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  const bool ok = trajectory.status == RunStatus::kOk;
-  j["status"] = ok ? "ok" : "diverged";
-  j["diverged_at"] = ok ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(trajectory.diverged_at);
+  j["status"] = run_status_name(trajectory.status);
+  j["diverged_at"] = trajectory.status != RunStatus::kDiverged ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(trajectory.diverged_at);
   for (std::size_t i = 0; i < kMetricCount; ++i) {
     j[metric_names()[i]] = std::isnan(metrics[i]) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(metrics[i]);
   }

@@ -18,6 +18,7 @@
 #include "smcbench/sim/closed_loop.hpp"
 #include "smcbench/sweep/parameter_sampler.hpp"
 #include "smcbench/sweep/sweep_checkpoint.hpp"
+#include "smcbench/sweep/sweep_directory.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
@@ -25,28 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool is_sweep(const fs::path& d) {
-  return fs::exists(d / "manifest.json") && fs::exists(d / "runs.csv") && fs::exists(d / "summary.json");
-}
-
 std::vector<fs::path> sweep_dirs(const std::vector<std::string>& inputs) {
   std::vector<fs::path> dirs;
   for (const auto& input : inputs) {
-    if (!fs::is_directory(input)) throw std::runtime_error(input + " is not a directory");
-    if (is_sweep(input)) {
-      dirs.emplace_back(input);
-      continue;
-    }
-    std::vector<fs::path> inside;
-    for (const auto& e : fs::directory_iterator(input)) {
-      if (e.is_directory() && is_sweep(e.path())) inside.push_back(e.path());
-    }
-    if (inside.empty()) {
-      throw std::runtime_error(input + " is not a sweep output (manifest.json, runs.csv, "
-                               "summary.json) and holds none");
-    }
-    std::sort(inside.begin(), inside.end());
-    dirs.insert(dirs.end(), inside.begin(), inside.end());
+    for (const auto& d : finished_sweeps_in(input)) dirs.emplace_back(d);
   }
   return dirs;
 }

@@ -14,6 +14,7 @@
 #include "smcbench/metrics/metrics.hpp"
 #include "smcbench/sweep/statistics.hpp"
 #include "smcbench/sweep/sweep_checkpoint.hpp"
+#include "smcbench/sweep/sweep_directory.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
@@ -38,11 +39,7 @@ struct SweepOutput {
 SweepOutput read_sweep(const fs::path& dir) {
   SweepOutput out;
   out.dir = dir.string();
-  for (const char* f : {"manifest.json", "runs.csv", "summary.json"}) {
-    if (!fs::exists(dir / f)) {
-      throw std::runtime_error(dir.string() + " is not a sweep output (no " + f + ")");
-    }
-  }
+  require_finished_sweep(dir.string());
   nlohmann::json manifest;
   try {
     manifest = nlohmann::json::parse(read_text_file((dir / "manifest.json").string()));
@@ -67,14 +64,7 @@ SweepOutput read_sweep(const fs::path& dir) {
 
 // A sweep directory, or a directory whose subdirectories are sweep outputs.
 std::vector<SweepOutput> read_set(const std::string& path) {
-  if (!fs::is_directory(path)) throw std::runtime_error(path + " is not a directory");
-  if (fs::exists(fs::path(path) / "manifest.json")) return {read_sweep(path)};
-  std::vector<fs::path> dirs;
-  for (const auto& e : fs::directory_iterator(path)) {
-    if (e.is_directory() && fs::exists(e.path() / "runs.csv")) dirs.push_back(e.path());
-  }
-  std::sort(dirs.begin(), dirs.end());
-  if (dirs.empty()) throw std::runtime_error(path + " holds no sweep output (runs.csv, summary.json)");
+  const std::vector<std::string> dirs = finished_sweeps_in(path);
   std::vector<SweepOutput> set;
   for (const auto& d : dirs) set.push_back(read_sweep(d));
   return set;

@@ -45,6 +45,13 @@ void ClosedLoop::run(Controller& controller, Trajectory& trajectory) const {
       measured[3] -= sensor_noise_.velocity_std[1] * nv[1];
     }
     const Eigen::Vector2d u = controller.compute(k, measured);
+    if (!u.allFinite()) {
+      // A non-finite control would be hidden by the saturation below (max/min with NaN): the
+      // run is diverged at this step, not silently clipped.
+      trajectory.status = RunStatus::kDiverged;
+      trajectory.diverged_at = k * Te;
+      break;
+    }
     // τ = τd − u, saturated; the applied u is what the controller is told (SPEC §3).
     const Eigen::Vector2d tau = (step.tau_d - u).cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
     const Eigen::Vector2d u_applied = step.tau_d - tau;

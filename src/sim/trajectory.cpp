@@ -4,6 +4,15 @@
 
 namespace smcbench {
 
+const char* run_status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
 const char* trajectory_csv_header() {
   return "t,q1,q2,dq1,dq2,qd1,qd2,dqd1,dqd2,x1,x2,x3,x4,u1,u2,tau1,tau2,sigma1,sigma2";
 }

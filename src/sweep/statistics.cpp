@@ -169,14 +169,19 @@ nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t 
   summary["note"] = "metric statistics are over runs with status ok and a non-null value";
   nlohmann::ordered_json per_controller = nlohmann::ordered_json::object();
   for (std::size_t c = 0; c < nc; ++c) {
-    std::int64_t ok = 0;
-    for (const auto& run : result.runs) ok += run.outcomes[c].status == RunStatus::kOk;
-    const std::int64_t diverged = n - ok;
-    const auto [lo, hi] = clopper_pearson(diverged, n);
+    std::int64_t ok = 0, diverged = 0;
+    for (const auto& run : result.runs) {
+      ok += run.outcomes[c].status == RunStatus::kOk;
+      diverged += run.outcomes[c].status == RunStatus::kDiverged;
+    }
+    // A failure is any run that is not ok: diverged, or failed (not designable at its sample).
+    const std::int64_t failures = n - ok;
+    const auto [lo, hi] = clopper_pearson(failures, n);
     nlohmann::ordered_json j = {{"count", n},
                                 {"ok", ok},
                                 {"diverged", diverged},
-                                {"failure_rate", n > 0 ? static_cast<double>(diverged) / n : 0.0},
+                                {"failed", failures - diverged},
+                                {"failure_rate", n > 0 ? static_cast<double>(failures) / n : 0.0},
                                 {"failure_rate_ci95", {lo, hi}}};
     nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
     for (std::size_t m = 0; m < kMetricCount; ++m) {
@@ -202,7 +207,7 @@ nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t 
           {"max", number_or_null(v.empty() ? NAN : v.back())}};
     }
     j["metrics"] = metrics;
-    // The diverged runs with their sampled parameters, to replay any of them.
+    // The diverged (and failed) runs with their sampled parameters, to replay any of them.
     nlohmann::ordered_json diverged_runs = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < result.runs.size(); ++i) {
       const ControllerOutcome& o = result.runs[i].outcomes[c];
@@ -211,7 +216,12 @@ nlohmann::ordered_json summarise_sweep(const SweepResult& result, std::uint64_t 
       for (std::size_t p = 0; p < result.columns.size(); ++p) {
         parameters[result.columns[p]] = result.runs[i].parameters[p];
       }
-      diverged_runs.push_back({{"run", i}, {"diverged_at", o.diverged_at}, {"parameters", parameters}});
+      diverged_runs.push_back({{"run", i},
+                               {"status", run_status_name(o.status)},
+                               {"diverged_at", o.status == RunStatus::kDiverged
+                                                   ? nlohmann::ordered_json(o.diverged_at)
+                                                   : nlohmann::ordered_json(nullptr)},
+                               {"parameters", parameters}});
     }
     j["diverged_runs"] = diverged_runs;
     per_controller[result.controllers[c]] = j;

@@ -50,7 +50,7 @@ std::string checkpoint_to_text(const SweepResult& result, const Scenario& scenar
     first = false;
     out += "[" + std::to_string(i);
     for (const ControllerOutcome& o : result.runs[i].outcomes) {
-      out += ", [" + std::to_string(o.status == RunStatus::kOk ? 0 : 1) + ", " +
+      out += ", [" + std::to_string(static_cast<int>(o.status)) + ", " +
              number(o.diverged_at);
       for (double m : o.metrics) out += ", " + number(m);
       out += "]";
@@ -118,7 +118,11 @@ void merge_checkpoint(const std::string& text, const std::string& path, const Sc
       const auto& o = row.at(c + 1);
       if (o.size() != 2 + kMetricCount) throw std::runtime_error(path + ": malformed outcome");
       ControllerOutcome outcome;
-      outcome.status = o[0].get<int>() == 0 ? RunStatus::kOk : RunStatus::kDiverged;
+      const int status = o[0].get<int>();
+      if (status < 0 || status > static_cast<int>(RunStatus::kFailed)) {
+        throw std::runtime_error(path + ": malformed outcome status");
+      }
+      outcome.status = static_cast<RunStatus>(status);
       outcome.diverged_at = o[1].is_null() ? 0.0 : o[1].get<double>();
       for (std::size_t m = 0; m < kMetricCount; ++m) {
         outcome.metrics[m] = o[2 + m].is_null() ? NAN : o[2 + m].get<double>();

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -61,8 +63,10 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
   // Designed once, shared read-only by every thread (unless the sweep changes the design).
   const ControllerSet shared = design_controllers(scenario);
   std::atomic<std::int64_t> done{already};
+  // The first failure: a run that could not be set up (wrapped with its index), or the
+  // progress/checkpoint callback (e.g. the disk is full), rethrown as is after the loop.
   std::atomic<bool> failed{false};
-  std::string failure;
+  std::exception_ptr failure;
 
 #pragma omp parallel num_threads(std::max(1, options.threads))
   {
@@ -82,33 +86,43 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
         const Scenario run_scenario = sampler.apply(slot.parameters);
         // The load-time support checks make this a guarantee; it names the field if not.
         validate_scenario(run_scenario, "run " + std::to_string(i));
+        // A design that fails at a sampled point (say, no stabilising DARE solution) is that
+        // controller's recorded result for this run, not the end of the sweep.
         ControllerSet own;
-        if (sampler.changes_design()) own = design_controllers(run_scenario);
+        if (sampler.changes_design()) own = design_controllers(run_scenario, DesignFailures::kRecord);
         const ClosedLoop loop(run_scenario, scenario.sweep.seed, static_cast<std::uint64_t>(i));
-        slot.outcomes.resize(controllers.size());
+        slot.outcomes.assign(controllers.size(), ControllerOutcome{});
         for (std::size_t c = 0; c < controllers.size(); ++c) {
+          ControllerOutcome& outcome = slot.outcomes[c];
+          if (sampler.changes_design() && own.prototypes[c] == nullptr) {
+            outcome.status = RunStatus::kFailed;
+            outcome.metrics.fill(std::numeric_limits<double>::quiet_NaN());
+            continue;
+          }
           std::unique_ptr<Controller> fresh;
           Controller& controller =
               sampler.changes_design() ? *(fresh = own.prototypes[c]->clone()) : *controllers[c];
           loop.run(controller, trajectory);
-          ControllerOutcome& outcome = slot.outcomes[c];
           outcome.status = trajectory.status;
           outcome.diverged_at = trajectory.diverged_at;
           outcome.metrics = compute_metrics(trajectory, run_scenario.simulation);
         }
       } catch (const std::exception& e) {
 #pragma omp critical(smcbench_sweep_failure)
-        if (!failed.exchange(true)) failure = "run " + std::to_string(i) + ": " + e.what();
+        if (!failed.exchange(true)) {
+          failure = std::make_exception_ptr(std::runtime_error("run " + std::to_string(i) + ": " + e.what()));
+        }
       }
       if (failed.load()) continue;
       finished[static_cast<std::size_t>(i)].store(1, std::memory_order_release);
       const std::int64_t n = ++done;
       if (options.progress || options.checkpoint) {
 #pragma omp critical(smcbench_sweep_progress)
-        {
+        try {
           if (options.progress) options.progress(n, runs);
           const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-          if (options.checkpoint && t - last_checkpoint >= options.checkpoint_interval) {
+          if (options.checkpoint && !failed.load() &&
+              t - last_checkpoint >= options.checkpoint_interval) {
             last_checkpoint = t;
             // Only finished slots are read: the others may be being written.
             SweepResult snapshot;
@@ -124,11 +138,15 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
             }
             options.checkpoint(snapshot);
           }
+        } catch (...) {
+          // An exception must not leave the parallel region: record it, stop starting runs.
+#pragma omp critical(smcbench_sweep_failure)
+          if (!failed.exchange(true)) failure = std::current_exception();
         }
       }
     }
   }
-  if (failed) throw std::runtime_error(failure);
+  if (failed) std::rethrow_exception(failure);
   for (std::size_t i = 0; i < finished.size(); ++i) result.done[i] = finished[i].load();
   return result;
 }
@@ -143,7 +161,7 @@ std::string sweep_runs_csv(const SweepResult& result) {
     for (std::size_t c = 0; c < result.controllers.size(); ++c) {
       const ControllerOutcome& o = run.outcomes[c];
       out += std::to_string(i) + "," + result.controllers[c] + "," +
-             (o.status == RunStatus::kOk ? "ok" : "diverged");
+             run_status_name(o.status);
       for (double v : run.parameters) out += "," + format_csv_number(v);
       for (double v : o.metrics) out += "," + format_csv_number(v);
       out += '\n';

@@ -149,11 +149,15 @@ TEST(Controllers, RegistryKnowsEveryTypeOfTheSchema) {
 
 // One battery for every controller configuration: finite output, zero error gives bounded u,
 // the nominal arm is tracked, σ(0) = 0 for OSMC.
-class EveryController : public ::testing::TestWithParam<std::function<ControllerConfig()>> {};
+struct Variant {
+  const char* name;  // the test's name suffix
+  std::function<ControllerConfig()> make;
+};
+class EveryController : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(EveryController, TracksTheNominalArmAndBehaves) {
   Scenario s;
-  s.controllers = {GetParam()()};
+  s.controllers = {GetParam().make()};
   const ControllerSet set = design_controllers(s);
   auto c = set.prototypes[0]->clone();
   // Zero error: u is finite and bounded (no division blow-up).
@@ -182,14 +186,15 @@ ControllerConfig with(const std::string& type, const std::function<void(Controll
 INSTANTIATE_TEST_SUITE_P(
     Variants, EveryController,
     ::testing::Values(
-        [] { return default_controller("csmc"); },
-        [] { return with("csmc", [](ControllerConfig& c) { c.switching = SwitchingFunction::kSat; c.switching_gain = {2, 2}; }); },
-        [] { return with("csmc", [](ControllerConfig& c) { c.switching = SwitchingFunction::kTanh; c.switching_gain = {1, 1}; }); },
-        [] { return default_controller("osmc"); },
-        [] { return with("osmc", [](ControllerConfig& c) { c.disturbance_estimate = false; }); },
-        [] { return with("osmc", [](ControllerConfig& c) { c.gain_schedule = GainSchedule::kFixedFinal; }); },
-        [] { return with("osmc", [](ControllerConfig& c) { c.gain_schedule = GainSchedule::kFiniteHorizon; }); },
-        [] { return with("osmc", [](ControllerConfig& c) { c.law = OsmcLaw::kSeedEq42; c.switching_gain = {30, 30}; c.switching = SwitchingFunction::kSat; }); }));
+        Variant{"CsmcSign", [] { return default_controller("csmc"); }},
+        Variant{"CsmcSat", [] { return with("csmc", [](ControllerConfig& c) { c.switching = SwitchingFunction::kSat; c.switching_gain = {2, 2}; }); }},
+        Variant{"CsmcTanh", [] { return with("csmc", [](ControllerConfig& c) { c.switching = SwitchingFunction::kTanh; c.switching_gain = {1, 1}; }); }},
+        Variant{"Osmc", [] { return default_controller("osmc"); }},
+        Variant{"OsmcNoEstimate", [] { return with("osmc", [](ControllerConfig& c) { c.disturbance_estimate = false; }); }},
+        Variant{"OsmcFixedFinalGain", [] { return with("osmc", [](ControllerConfig& c) { c.gain_schedule = GainSchedule::kFixedFinal; }); }},
+        Variant{"OsmcFiniteHorizon", [] { return with("osmc", [](ControllerConfig& c) { c.gain_schedule = GainSchedule::kFiniteHorizon; }); }},
+        Variant{"OsmcSeedEq42", [] { return with("osmc", [](ControllerConfig& c) { c.law = OsmcLaw::kSeedEq42; c.switching_gain = {30, 30}; c.switching = SwitchingFunction::kSat; }); }}),
+    [](const ::testing::TestParamInfo<Variant>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace smcbench

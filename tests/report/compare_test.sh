@@ -36,5 +36,5 @@ run "$work/base" "$work/missing"
 mkdir -p "$work/empty"
 run "$work/base" "$work/empty"
 [ "$rc" -eq 2 ] || { echo "not a sweep: exit $rc"; exit 1; }
-grep -q "holds no sweep output" "$work/out.txt"
+grep -q "is not a sweep output .* and holds none" "$work/out.txt"
 echo "compare: identical pass, worse OSMC gain fails on OSMC only"

@@ -147,5 +147,33 @@ TEST(ClosedLoop, DivergenceIsARecordedResult) {
   EXPECT_TRUE(any);
 }
 
+// A law whose output turns NaN at step 10 (think of a division by a vanishing gain).
+class NanAfterTenSteps : public Controller {
+ public:
+  explicit NanAfterTenSteps(const Controller& like)
+      : Controller(like.config(), std::shared_ptr<const ErrorModel>(std::shared_ptr<const ErrorModel>{}, &like.error_model())) {}
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<NanAfterTenSteps>(*this); }
+  void reset() override {}
+  Eigen::Vector2d compute(int k, const Eigen::Vector4d&) override {
+    return k < 10 ? Eigen::Vector2d::Zero() : Eigen::Vector2d::Constant(std::nan(""));
+  }
+  void record_applied(const Eigen::Vector2d&) override {}
+  Eigen::Vector2d sigma() const override { return Eigen::Vector2d::Zero(); }
+};
+
+TEST(ClosedLoop, ANonFiniteControlIsADivergenceEvenWhenTheActuatorSaturates) {
+  Scenario s = nominal();
+  s.actuator.torque_limit = {50.0, 50.0};  // max/min with NaN would clip it to a finite torque
+  const ControllerSet set = design_controllers(s);
+  NanAfterTenSteps law(*set.prototypes[0]);
+  const ClosedLoop loop(s, s.sweep.seed, 0);
+  Trajectory t;
+  loop.run(law, t);
+  EXPECT_EQ(t.status, RunStatus::kDiverged);
+  EXPECT_DOUBLE_EQ(t.diverged_at, 10 * s.simulation.sample_time);
+  EXPECT_EQ(t.size, 10);
+  for (int k = 0; k < t.size; ++k) EXPECT_TRUE(t.samples[static_cast<std::size_t>(k)].tau.allFinite());
+}
+
 }  // namespace
 }  // namespace smcbench

@@ -2,6 +2,7 @@
 // diverged runs recorded as results.
 #include <algorithm>
 #include <cmath>
+#include <ios>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -143,6 +144,46 @@ sweep:
   EXPECT_EQ(rmse["n"].get<int>(), 20 - diverged);
   EXPECT_TRUE(std::isfinite(rmse["p50"].get<double>()));
   EXPECT_NE(sweep_runs_csv(r).find(",diverged,"), std::string::npos);
+}
+
+TEST(Sweep, AControllerThatCannotBeDesignedAtASampleIsARecordedFailure) {
+  // Q = 0 has no stabilising DARE solution: OSMC fails at that grid point, CSMC still runs,
+  // and the other point is designed normally.
+  const Scenario s = scenario(R"(
+sweep:
+  sampler: grid
+  parameters:
+    controllers.1.Q: {dist: grid, values: [[0, 0, 0, 0], [60, 60, 60, 60]]}
+)");
+  const SweepResult r = run_sweep(s, SweepOptions{});
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[0].outcomes[1].status, RunStatus::kFailed);
+  EXPECT_TRUE(std::isnan(r.runs[0].outcomes[1].metrics[0]));
+  EXPECT_EQ(r.runs[0].outcomes[0].status, RunStatus::kOk);
+  EXPECT_EQ(r.runs[1].outcomes[1].status, RunStatus::kOk);
+  const auto summary = summarise_sweep(r, 1);
+  const auto& osmc = summary["controllers"]["osmc"];
+  EXPECT_EQ(osmc["failed"].get<int>(), 1);
+  EXPECT_EQ(osmc["diverged"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(osmc["failure_rate"].get<double>(), 0.5);
+  EXPECT_EQ(osmc["metrics"]["rmse_q1"]["n"].get<int>(), 1);
+  EXPECT_EQ(osmc["diverged_runs"][0]["status"].get<std::string>(), "failed");
+  EXPECT_NE(sweep_runs_csv(r).find("0,osmc,failed,"), std::string::npos);
+}
+
+TEST(Sweep, AThrowingCheckpointEndsTheSweepWithItsOwnError) {
+  // The disk filling up mid-sweep: the checkpoint writer throws inside the parallel loop. The
+  // error must come out of run_sweep (not std::terminate), as the writer's exception.
+  const Scenario s = scenario("sweep: {runs: 40}\n");
+  SweepOptions options;
+  options.threads = 2;
+  options.checkpoint_interval = 0.0;
+  int calls = 0;
+  options.checkpoint = [&](const SweepResult&) {
+    if (++calls == 3) throw std::ios_base::failure("No space left on device");
+  };
+  EXPECT_THROW(run_sweep(s, options), std::ios_base::failure);
+  EXPECT_EQ(calls, 3);
 }
 
 }  // namespace

@@ -2,15 +2,27 @@
 // over its target, so a killed run never leaves a truncated file that looks complete.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 namespace smcbench {
 
-/// Writes `content` to `path` atomically. @throws std::runtime_error naming the path on failure.
+/// An output could not be written or a directory made (disk full, I/O error, permissions):
+/// a fault of the machine, not of the input. The file it was replacing is left as it was.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes `content` to `path` atomically: the file is either the old one or the new one, whole.
+/// @throws OutputError naming the path and the system's reason on failure.
 void write_file_atomically(const std::string& path, const std::string& content);
 
+/// Removes the temporaries (NAME.tmp.PID) that writers killed mid-write left in `dir`: those
+/// whose process no longer runs.
+void remove_stale_temporaries(const std::string& dir);
+
 /// Creates `path` and its parents as directories. @throws std::runtime_error when a component
-/// is a file or cannot be created.
+/// is a file or cannot be created (OutputError).
 void make_directories(const std::string& path);
 
 /// Checks that `path` is (or can be made) a writable directory without creating it.

@@ -36,7 +36,7 @@ std::size_t metric_index(const std::string& name);
 /// Every metric of SPEC §6 for the recorded part of `trajectory`.
 MetricValues compute_metrics(const Trajectory& trajectory, const SimulationConfig& simulation);
 
-/// {"status": "ok"|"diverged", "diverged_at": s|null, <metric>: value|null …}.
+/// {"status": "ok"|"diverged"|"failed", "diverged_at": s|null, <metric>: value|null …}.
 nlohmann::ordered_json metrics_to_json(const MetricValues& metrics, const Trajectory& trajectory);
 
 // Building blocks on a strided series (exposed for tests on synthetic signals).

@@ -18,7 +18,13 @@ struct TrajectorySample {
   Eigen::Vector2d sigma;    ///< the controller's σ(k)
 };
 
-enum class RunStatus { kOk, kDiverged };
+/// How a run of one controller ended: ok; diverged (the state left the divergence limit or a
+/// value became non-finite); failed (the controller could not be designed for the sampled
+/// scenario, e.g. no stabilising DARE solution: recorded, not run).
+enum class RunStatus { kOk, kDiverged, kFailed };
+
+/// "ok", "diverged" or "failed" (runs.csv, metrics.json).
+const char* run_status_name(RunStatus status);
 
 struct Trajectory {
   std::vector<TrajectorySample> samples;  ///< capacity N + 1, reused across runs

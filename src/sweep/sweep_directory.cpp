@@ -1,0 +1,66 @@
+#include "smcbench/sweep/sweep_directory.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace smcbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kOutputs[] = {"runs.csv", "summary.json", "manifest.json"};
+}  // namespace
+
+SweepDirectoryState sweep_directory_state(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / "checkpoint.json", ec)) return SweepDirectoryState::kUnfinished;
+  int present = 0;
+  for (const char* f : kOutputs) present += fs::exists(fs::path(dir) / f, ec) ? 1 : 0;
+  if (present == 3) return SweepDirectoryState::kFinished;
+  return present == 0 ? SweepDirectoryState::kNone : SweepDirectoryState::kIncomplete;
+}
+
+void require_finished_sweep(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + " is not a directory");
+  switch (sweep_directory_state(dir)) {
+    case SweepDirectoryState::kFinished:
+      return;
+    case SweepDirectoryState::kUnfinished:
+      throw std::runtime_error(
+          dir + " holds an unfinished sweep (checkpoint.json): finish it with `smcbench sweep "
+                "SCENARIO --out " + dir + " --resume`, or combine shards with `smcbench merge`");
+    case SweepDirectoryState::kIncomplete:
+      throw std::runtime_error(dir + " is not a complete sweep output (it needs runs.csv, "
+                                     "summary.json and manifest.json)");
+    case SweepDirectoryState::kNone:
+      break;
+  }
+  throw std::runtime_error(dir + " is not a sweep output (no runs.csv, summary.json, "
+                                 "manifest.json)");
+}
+
+std::vector<std::string> finished_sweeps_in(const std::string& input) {
+  std::error_code ec;
+  if (!fs::is_directory(input, ec)) throw std::runtime_error(input + " is not a directory");
+  if (sweep_directory_state(input) != SweepDirectoryState::kNone) {
+    require_finished_sweep(input);
+    return {input};
+  }
+  std::vector<std::string> inside;
+  for (const auto& e : fs::directory_iterator(input, ec)) {
+    if (e.is_directory(ec) && sweep_directory_state(e.path().string()) != SweepDirectoryState::kNone) {
+      inside.push_back(e.path().string());
+    }
+  }
+  if (inside.empty()) {
+    throw std::runtime_error(input + " is not a sweep output (runs.csv, summary.json, "
+                                     "manifest.json) and holds none");
+  }
+  std::sort(inside.begin(), inside.end());
+  for (const auto& d : inside) require_finished_sweep(d);
+  return inside;
+}
+
+}  // namespace smcbench
