@@ -45,6 +45,11 @@ add_test(NAME cli.simulate_and_errors
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)
 
+# Bad input at the command line: exit 2, one line naming the culprit, nothing written.
+add_test(NAME cli.bad_input_exits_2_naming_the_culprit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:smcbench_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+
 # A separate project finds the installed package and links smcbench::smcbench.
 add_test(NAME install.find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

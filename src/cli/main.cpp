@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -198,7 +199,8 @@ int interrupted_exit_code() { return 128 + (g_signal.load() != 0 ? g_signal.load
 struct SweepCommand {
   std::string scenario_path, out;
   std::vector<std::string> sets;
-  long long runs = -1, seed = -1;
+  long long runs = 0, seed = 0;
+  bool runs_given = false, seed_given = false;
   int threads = 1;
   bool progress = false, resume = false;
   std::string shard;  // "i/n"
@@ -264,8 +266,16 @@ std::int64_t count_done(const SweepResult& result) {
 
 int command_sweep(SweepCommand cmd, int rank, int ranks) {
   const auto start = std::chrono::steady_clock::now();
-  if (cmd.runs >= 0) cmd.sets.push_back("sweep.runs=" + std::to_string(cmd.runs));
-  if (cmd.seed >= 0) cmd.sets.push_back("sweep.seed=" + std::to_string(cmd.seed));
+  if (cmd.runs_given) {
+    if (cmd.runs < 1 || cmd.runs > 100000000) {
+      throw UsageError("--runs " + std::to_string(cmd.runs) + ": expected an integer in [1, 100000000]");
+    }
+    cmd.sets.push_back("sweep.runs=" + std::to_string(cmd.runs));
+  }
+  if (cmd.seed_given) {
+    if (cmd.seed < 0) throw UsageError("--seed " + std::to_string(cmd.seed) + ": expected an integer >= 0");
+    cmd.sets.push_back("sweep.seed=" + std::to_string(cmd.seed));
+  }
   const Scenario scenario = load(cmd.scenario_path, cmd.sets);
   check_output_directory(cmd.out);
   if (cmd.threads < 1) throw UsageError("--threads must be at least 1");
@@ -273,9 +283,16 @@ int command_sweep(SweepCommand cmd, int rank, int ranks) {
     throw UsageError("--checkpoint-every must be a finite number of seconds > 0");
   }
   if (!(cmd.max_work > 0.0)) throw UsageError("--max-work must be > 0");
+
+  std::int64_t runs = 0;
+  try {
+    runs = ParameterSampler::run_count(scenario);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(cmd.scenario_path + ": " + e.what());
+  }
   // The work asked for, in RK4 steps: a typo (runs: 1e8, substeps: 1e5) is caught here, not
   // after a week of CPU.
-  const double work = static_cast<double>(scenario.sweep.runs) *
+  const double work = static_cast<double>(runs) *
                       static_cast<double>(scenario.controllers.size()) * scenario.steps() *
                       scenario.simulation.substeps;
   if (work > cmd.max_work) {
@@ -556,8 +573,8 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   auto* sweep = app.add_subcommand("sweep", "the Monte Carlo robustness sweep of a scenario");
   sweep->add_option("scenario", sweep_cmd.scenario_path, "scenario YAML file")->required();
   sweep->add_option("--out", sweep_cmd.out, "output directory")->required();
-  sweep->add_option("--runs", sweep_cmd.runs, "number of runs (overrides sweep.runs)");
-  sweep->add_option("--seed", sweep_cmd.seed, "seed (overrides sweep.seed)");
+  auto* runs_option = sweep->add_option("--runs", sweep_cmd.runs, "number of runs (overrides sweep.runs)");
+  auto* seed_option = sweep->add_option("--seed", sweep_cmd.seed, "seed (overrides sweep.seed)");
   sweep->add_option("--threads", sweep_cmd.threads, "OpenMP threads (results do not depend on it)");
   sweep->add_flag("--progress", sweep_cmd.progress, "progress on stderr even when not a terminal");
   sweep->add_flag("--resume", sweep_cmd.resume, "continue from DIR/checkpoint.json");
@@ -600,8 +617,29 @@ int run_cli(int argc, char** argv, int rank, int ranks) {
   model->add_option("--tau", tau, "joint torques [N·m]")->expected(2);
   model->add_flag("--plant", plant, "use the plant (model + overrides) instead of the model");
 
+  // Every usage error is one line naming the culprit.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("smcbench: ") + e.what() + " (see --help)\n";
+  });
+  // A mistyped command is named (CLI11 would only say that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    const std::string given = argv[1];
+    if (std::find(commands.begin(), commands.end(), given) == commands.end()) {
+      std::string list;
+      for (const auto& c : commands) list += (list.empty() ? "" : ", ") + c;
+      if (rank == 0) {
+        std::fprintf(stderr, "smcbench: unknown command '%s' (expected one of %s)%s\n", given.c_str(),
+                     list.c_str(), did_you_mean(given, commands).c_str());
+      }
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
+    sweep_cmd.runs_given = runs_option->count() > 0;
+    sweep_cmd.seed_given = seed_option->count() > 0;
   } catch (const CLI::ParseError& e) {
     const int code = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 1);
     return code == 0 ? 0 : kExitBadInput;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -30,6 +33,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+}  // namespace
+
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
@@ -42,6 +47,8 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   }
   return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
+
+namespace {
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
@@ -351,7 +358,13 @@ class YamlReader final : public FieldVisitor {
 };
 
 // Applies one override to the YAML tree, creating maps on the way; list indices must exist.
-void apply_override(YAML::Node root, const Override& o) {
+bool is_index(const std::string& part) {
+  return !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// `resolved()` gives the scenario of the tree so far with every default filled in: an override
+// of one element of an omitted list (controllers.1.Q.0) starts from the default list.
+void apply_override(YAML::Node root, const Override& o, const std::function<YAML::Node()>& resolved) {
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
@@ -421,6 +434,20 @@ void apply_override(YAML::Node root, const Override& o) {
     std::string key = parts[i];
     for (std::size_t j = 1; j < take; ++j) key += "." + parts[i + j];
     YAML::Node child = node[key];
+    if (!child && is_index(parts[i + take])) {
+      YAML::Node full = resolved();
+      for (std::size_t j = 0; j < i + take && full.IsDefined(); ++j) {
+        if (full.IsSequence()) {
+          full.reset(is_index(parts[j]) ? full[std::stoul(parts[j])] : YAML::Node());
+        } else if (full.IsMap()) {
+          full.reset(full[parts[j]]);
+        } else {
+          full.reset(YAML::Node());
+        }
+      }
+      if (full.IsDefined() && full.IsSequence()) node[key] = YAML::Clone(full);
+      child = node[key];
+    }
     if (!child) {
       node[key] = YAML::Node(YAML::NodeType::Map);
       child = node[key];
@@ -608,6 +635,17 @@ void validate_structure(const Scenario& s, const Locator& where) {
 void validate(const Scenario& s, const Locator& where) {
   validate_structure(s, where);
   for (const auto& d : s.sweep.parameters) check_distribution(s, d, where);
+  if (s.sweep.sampler == Sampler::kGrid && !s.sweep.parameters.empty()) {
+    // The grid's run count is the product of its axes: bound it before anything is allocated.
+    double points = 1.0;
+    for (const auto& d : s.sweep.parameters) points *= static_cast<double>(d.values.size());
+    if (points > 1e8) {
+      char text[160];
+      std::snprintf(text, sizeof(text), "the grid has %.4g points (the product of the axes' "
+                    "value counts), more than the 1e8 a sweep may have", points);
+      where.fail("sweep.parameters", text);
+    }
+  }
 }
 
 class JsonWriter final : public FieldVisitor {
@@ -698,7 +736,17 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source,
     throw ScenarioError(source + ":" + std::to_string(root.Mark().line + 1) +
                         ": the scenario must be a map of keys, got " + describe_node(root));
   }
-  for (const Override& o : overrides) apply_override(root, o);
+  const auto resolved = [&root, &source]() {
+    Locator plain(source, {});
+    Scenario s;
+    s.controllers.clear();
+    YamlReader reader(root, plain);
+    visit_scenario(reader, s);
+    reader.finish();
+    if (!root["controllers"]) s.controllers = default_controllers();
+    return YAML::Load(scenario_to_json(s).dump());
+  };
+  for (const Override& o : overrides) apply_override(root, o, resolved);
 
   Locator locator(source, overrides);
   Scenario scenario;
@@ -712,6 +760,10 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source,
 }
 
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path + ": is a directory, not a scenario file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot read the scenario file");
   std::ostringstream text;

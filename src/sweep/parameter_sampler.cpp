@@ -21,6 +21,17 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 
 }  // namespace
 
+std::int64_t ParameterSampler::run_count(const Scenario& scenario) {
+  const SweepConfig& sweep = scenario.sweep;
+  if (sweep.sampler != Sampler::kGrid) return sweep.runs;
+  std::int64_t runs = 1;
+  for (const auto& d : sweep.parameters) {
+    runs *= static_cast<std::int64_t>(d.values.size());
+    if (runs > 100000000) throw std::invalid_argument("the grid has more than 1e8 points");
+  }
+  return runs;
+}
+
 ParameterSampler::ParameterSampler(const Scenario& base) : base_(base) {
   const SweepConfig& sweep = base_.sweep;
   for (std::size_t p = 0; p < sweep.parameters.size(); ++p) {
@@ -42,15 +53,7 @@ ParameterSampler::ParameterSampler(const Scenario& base) : base_(base) {
       if (starts_with(d.path, prefix)) changes_design_ = true;
     }
   }
-  if (sweep.sampler == Sampler::kGrid) {
-    runs_ = 1;
-    for (const auto& d : sweep.parameters) {
-      runs_ *= static_cast<std::int64_t>(d.values.size());
-      if (runs_ > 100000000) throw std::invalid_argument("the grid has more than 1e8 points");
-    }
-  } else {
-    runs_ = sweep.runs;
-  }
+  runs_ = run_count(base);
   if (sweep.sampler == Sampler::kSobol && static_cast<int>(dimensions_.size()) > kSobolMaxDimensions) {
     throw std::invalid_argument("sweep.sampler: 'sobol' supports at most " +
                                 std::to_string(kSobolMaxDimensions) + " sampled dimensions, got " +

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "smcbench/scenario/scenario_schema.hpp"
@@ -53,6 +55,19 @@ TEST(ScenarioLoader, SetOverridesAnyFieldIncludingDefaultedControllers) {
   EXPECT_EQ(s.controllers[1].law, OsmcLaw::kSeedEq42);
   EXPECT_EQ(s.model.variant, ModelVariant::kSeedLiteral);
   EXPECT_EQ(s.controllers[0].name, "csmc");
+}
+
+TEST(ScenarioLoader, SetOfOneElementOfAnOmittedListKeepsTheOtherDefaults) {
+  const Scenario s = load_scenario_text(
+      "name: x\nplant: {m2: 1.8}\n", "t.yaml",
+      {parse_override("controllers.1.Q.1=30"), parse_override("controllers.1.R.1=2"),
+       parse_override("plant.viscous.1=0.25"), parse_override("actuator.torque_limit.0=40")});
+  EXPECT_EQ(s.controllers[1].Q, (Quad{60, 30, 60, 60}));
+  EXPECT_EQ(s.controllers[1].R, (Pair{1, 2}));
+  EXPECT_EQ(s.plant.viscous, (Pair{0, 0.25}));
+  EXPECT_EQ(s.actuator.torque_limit[0], 40.0);
+  EXPECT_TRUE(std::isinf(s.actuator.torque_limit[1]));
+  EXPECT_EQ(s.plant.m2, 1.8);
 }
 
 TEST(ScenarioLoader, SetErrorsNameTheOverride) {

@@ -34,6 +34,10 @@ Override parse_override(const std::string& argument);
 Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides = {});
 
 /// The same from YAML text; `source` names it in error messages.
+/// " (did you mean 'X'?)" for the candidate X nearest to `word` in edit distance when it is
+/// close enough (at most max(2, |word| / 3) edits), else "".
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
 Scenario load_scenario_text(const std::string& yaml, const std::string& source,
                             const std::vector<Override>& overrides = {});
 

@@ -22,6 +22,9 @@ class ParameterSampler {
 
   /// Runs of the sweep: sweep.runs, or the size of the full factorial for the grid sampler.
   std::int64_t runs() const { return runs_; }
+  /// The run count of `scenario`'s sweep (grid: the product of the axes), without sampling.
+  /// @throws std::invalid_argument when a grid has more than 1e8 points.
+  static std::int64_t run_count(const Scenario& scenario);
   /// Column names of the sampled values: a scalar's path, or path.i per vector element.
   const std::vector<std::string>& columns() const { return columns_; }
   /// True when a swept field changes what the controllers are designed from (model, reference,
