@@ -3,6 +3,11 @@
 
 #include <sqlite3.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -85,6 +90,55 @@ TEST(HistoryDb, TwoWritersAppendingAtOnceLoseNothing) {
   a.join();
   b.join();
   EXPECT_EQ(HistoryDb(path).recent("c", 100).size(), 40u);
+}
+
+// One integer from a query of the database at `path` (read with SQLite directly).
+long long query_integer(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sql;
+  long long v = -1;
+  if (sqlite3_step(st) == SQLITE_ROW) v = sqlite3_column_int64(st, 0);
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return v;
+}
+
+TEST(HistoryDb, AWriterKilledMidAppendLeavesItConsistent) {
+  const std::string path = temp_db("killed");
+  { HistoryDb db(path); }
+  for (int trial = 0; trial < 6; ++trial) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      HistoryDb db(path);
+      for (;;) db.append(manifest("k"), summary(0.1, 1.0));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(30 + 37 * trial));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    // Whole entries only: every entry has its controller row and both metric rows.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* st = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &st, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+    EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)), "ok");
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    const long long entries = query_integer(path, "SELECT COUNT(*) FROM entries");
+    EXPECT_GT(entries, 0) << "trial " << trial;
+    EXPECT_EQ(query_integer(path, "SELECT COUNT(*) FROM controller_stats"), entries);
+    EXPECT_EQ(query_integer(path, "SELECT COUNT(*) FROM metric_stats"), 2 * entries);
+    EXPECT_EQ(query_integer(path, "SELECT COUNT(*) FROM entries e WHERE (SELECT COUNT(*) FROM "
+                                  "metric_stats m WHERE m.entry_id = e.id) != 2"), 0);
+    // And the next writer is not locked out.
+    HistoryDb next(path);
+    EXPECT_GT(next.append(manifest("k"), summary(0.1, 1.0)), entries - 1);
+  }
 }
 
 }  // namespace
