@@ -9,7 +9,7 @@ enable_language(Fortran)
 function(smcbench_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE smcbench GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${SMCBENCH_WARNING_FLAGS})
   target_compile_definitions(${name} PRIVATE SMCBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -29,15 +29,17 @@ target_link_libraries(report_test PRIVATE SQLite::SQLite3)
 
 # The hot paths, compiled again with Eigen's run-time allocation check and assertions on, plus a
 # counting operator new: the per-step control law and the closed loop must not allocate.
-get_target_property(_smcbench_sources smcbench SOURCES)
-list(TRANSFORM _smcbench_sources PREPEND ${PROJECT_SOURCE_DIR}/)
-add_executable(allocation_test control/allocation_test.cpp ${_smcbench_sources})
-target_include_directories(allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX SQLite::SQLite3 GTest::gtest_main)
-target_compile_definitions(allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
-  SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
-target_compile_options(allocation_test PRIVATE -UNDEBUG)
-gtest_discover_tests(allocation_test DISCOVERY_TIMEOUT 60)
+if(SMCBENCH_ALLOCATION_TEST)
+  get_target_property(_smcbench_sources smcbench SOURCES)
+  list(TRANSFORM _smcbench_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(allocation_test control/allocation_test.cpp ${_smcbench_sources})
+  target_include_directories(allocation_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${RANDOM123_INCLUDE_DIR})
+  target_link_libraries(allocation_test PRIVATE Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX SQLite::SQLite3 GTest::gtest_main)
+  target_compile_definitions(allocation_test PRIVATE EIGEN_RUNTIME_NO_MALLOC
+    SMCBENCH_VERSION="${PROJECT_VERSION}" SMCBENCH_GIT_REVISION="${SMCBENCH_GIT_REVISION}")
+  target_compile_options(allocation_test PRIVATE -UNDEBUG)
+  gtest_discover_tests(allocation_test DISCOVERY_TIMEOUT 60)
+endif()
 
 # The command line, end to end.
 add_test(NAME cli.simulate_and_errors

@@ -33,6 +33,35 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// Well-formed UTF-8 (no overlong forms, no surrogates) without C0/C1 control characters.
+bool is_printable_utf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = s[i];
+    if (c < 0x80) {
+      if (c < 0x20 || c == 0x7f) return false;
+      ++i;
+      continue;
+    }
+    std::size_t extra = 0;
+    unsigned code = 0, min = 0;
+    if ((c & 0xe0) == 0xc0) extra = 1, code = c & 0x1f, min = 0x80;
+    else if ((c & 0xf0) == 0xe0) extra = 2, code = c & 0x0f, min = 0x800;
+    else if ((c & 0xf8) == 0xf0) extra = 3, code = c & 0x07, min = 0x10000;
+    else return false;
+    if (i + extra >= n) return false;
+    for (std::size_t k = 1; k <= extra; ++k) {
+      if ((s[i + k] & 0xc0) != 0x80) return false;
+      code = (code << 6) | (s[i + k] & 0x3f);
+    }
+    if (code < min || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return false;
+    if (code >= 0x80 && code <= 0x9f) return false;  // C1 controls
+    i += extra + 1;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
@@ -172,6 +201,10 @@ class YamlReader final : public FieldVisitor {
     const YAML::Node node = take(key);
     if (!node.IsDefined() || node.IsNull()) return;
     if (!node.IsScalar()) locator_.fail(path(key), "expected a string, got " + describe_node(node));
+    if (!is_printable_utf8(node.Scalar())) {
+      // Text ends up in JSON outputs and one-line messages: it must be valid UTF-8 on one line.
+      locator_.fail(path(key), "expected printable UTF-8 text without control characters");
+    }
     value = node.Scalar();
   }
 

@@ -1,15 +1,17 @@
 // Scenario files (SPEC §7): defaults, overrides, and one test per kind of bad input
-// (tests/data/bad/*.yaml, each starting with "# expect: <the message it must give>").
+// (tests/data/bad/*.yaml, each starting with "# expect: <the message it must give>"), and the
+// inputs the fuzzers found (fuzz/regressions/).
 #include "smcbench/scenario/scenario_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
-
-#include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "fuzz/fuzz_inputs.hpp"
 #include "smcbench/scenario/scenario_schema.hpp"
 
 namespace smcbench {
@@ -147,6 +149,34 @@ TEST(ScenarioLoader, EveryBadFileGivesItsExpectedMessage) {
     ++checked;
   }
   EXPECT_GE(checked, 30);
+}
+
+}  // namespace
+}  // namespace smcbench
+
+namespace smcbench {
+namespace {
+
+// Every input the fuzzers ever found to crash, replayed here in every build (fuzz/regressions/).
+TEST(FuzzRegressions, EveryKeptInputLoadsOrGivesAScenarioError) {
+  int replayed = 0;
+  for (const char* target : {"scenario", "set"}) {
+    const fs::path dir = fs::path(SMCBENCH_SOURCE_DIR) / "fuzz" / "regressions" / target;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (!entry.is_regular_file() || entry.path().filename() == ".gitkeep") continue;
+      std::ifstream in(entry.path(), std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+      if (std::string(target) == "scenario") {
+        EXPECT_NO_THROW(fuzz::scenario_input(data, bytes.size())) << entry.path();
+      } else {
+        EXPECT_NO_THROW(fuzz::set_input(data, bytes.size())) << entry.path();
+      }
+      ++replayed;
+    }
+  }
+  EXPECT_GE(replayed, 1);
 }
 
 }  // namespace

@@ -7,7 +7,10 @@
 #     uninterrupted run.
 #  2. The disk filling up mid-sweep: exit 3 with a message naming the file and the reason, the
 #     last checkpoint kept and whole, and --resume on a roomier disk finishes it identically.
-# Random moments come from $RANDOM seeded by SMCBENCH_KILL_SEED (printed, to replay a failure).
+# Random moments come from $RANDOM seeded by SMCBENCH_KILL_SEED (printed, to replay a failure);
+# SMCBENCH_KILL_RUNS sets the sweep's size (slower sanitizer builds use fewer), and
+# SMCBENCH_KILL_NO_MOUNT=1 tests the file-size-limit variant of the full disk even as root.
+# The disk holds 1.5 KB per run: the first checkpoints fit, the outputs of the whole sweep do not.
 set -euo pipefail
 bin=$1 src=$2 work=$3
 rm -rf "$work"
@@ -127,12 +130,12 @@ echo "kill_test: over a previous sweep, $kills kills, then identical"
 # 2. Disk full: a small tmpfs (as root), else a file-size limit (EFBIG instead of ENOSPC).
 disk="$work/disk"
 mkdir -p "$disk"
-if [ -z "${SMCBENCH_KILL_NO_MOUNT:-}" ] && [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=600k smcbench-full "$disk" 2>/dev/null; then
+if [ -z "${SMCBENCH_KILL_NO_MOUNT:-}" ] && [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=$((runs * 3 / 2))k smcbench-full "$disk" 2>/dev/null; then
   trap 'umount "$disk" 2>/dev/null || true' EXIT
   limit=()
   reason="No space left on device"
 else
-  limit=(ulimit -f 300)
+  limit=(ulimit -f $((runs * 3 / 4)))
   reason="File too large"
 fi
 set +e
