@@ -40,6 +40,10 @@ BENCH_PACKAGES=(libbenchmark-dev libslicot-dev liblapack-dev libblas-dev gfortra
 TEST_PACKAGES=(libgtest-dev "${BENCH_PACKAGES[@]}" openmpi-bin libopenmpi-dev python3-scipy
                libbenchmark-tools chromium)
 
+# scripts/check: Clang with its sanitizer runtimes and libFuzzer, LLVM's OpenMP runtime (with
+# Archer, for ThreadSanitizer), clang-tidy and cppcheck.
+CHECK_PACKAGES=(clang-14 libclang-rt-14-dev libomp-14-dev clang-tidy-14 cppcheck)
+
 # configure_and_build PRESET [cmake -D options…]: quiet unless something fails.
 configure_and_build() {
   local preset=$1

@@ -1,6 +1,7 @@
 // smcbench: the command line (SPEC §8). Exit codes: 0 success, 1 a check failed, 2 bad input,
 // 3 an output could not be written (disk full, I/O error), 130/143 a sweep interrupted by
 // SIGINT/SIGTERM with its checkpoint written.
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <csignal>
 #include <tuple>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -57,33 +59,42 @@ struct UsageError : std::runtime_error {
 
 std::vector<Override> parse_overrides(const std::vector<std::string>& sets) {
   std::vector<Override> overrides;
+  overrides.reserve(sets.size());
   for (const auto& s : sets) overrides.push_back(parse_override(s));
   return overrides;
 }
 
 // The folder holding reports/ and scenarios/: the source tree, or the installed data dir.
 fs::path data_dir() {
-  if (const char* env = std::getenv("SMCBENCH_DATA_DIR")) return env;
+  // Read once, before any thread exists.
+  if (const char* env = std::getenv("SMCBENCH_DATA_DIR")) return env;  // NOLINT(concurrency-mt-unsafe)
   if (fs::exists(fs::path(SMCBENCH_SOURCE_DIR) / "reports")) return SMCBENCH_SOURCE_DIR;
   return SMCBENCH_DATA_DIR;
 }
 
 int run_process(const std::vector<std::string>& argv, bool quiet) {
+  // Everything the child needs is prepared before fork(): after it, in a process that has run
+  // OpenMP threads, the child may only make async-signal-safe calls.
+  std::vector<char*> args;
+  args.reserve(argv.size() + 1);
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("cannot start " + argv.front());
   if (pid == 0) {
     if (quiet) {
-      std::freopen("/dev/null", "w", stdout);
-      std::freopen("/dev/null", "w", stderr);
+      const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+      if (null >= 0) {
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+      }
     }
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     ::execvp(args[0], args.data());
-    std::_Exit(127);
+    ::_exit(127);
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("cannot wait for " + argv.front());
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
@@ -91,7 +102,7 @@ int run_process(const std::vector<std::string>& argv, bool quiet) {
 // A Python that can import matplotlib: Debian's /usr/bin/python3 first (the first python3 on
 // PATH may lack Debian's packages), then python3 from PATH.
 std::string find_plotting_python() {
-  for (const std::string candidate : {"/usr/bin/python3", "python3"}) {
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
     if (run_process({candidate, "-c", "import matplotlib, numpy"}, true) == 0) return candidate;
   }
   throw UsageError(

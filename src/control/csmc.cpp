@@ -2,7 +2,7 @@
 
 namespace smcbench {
 
-Csmc::Csmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model)
+Csmc::Csmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model)
     : SlidingModeController(
           config, error_model,
           std::make_shared<const std::vector<SurfaceStep>>(

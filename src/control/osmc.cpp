@@ -55,10 +55,10 @@ std::shared_ptr<const OsmcSchedule> Osmc::make_schedule(const ErrorModel& model,
   return schedule;
 }
 
-Osmc::Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model)
+Osmc::Osmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model)
     : Osmc(config, error_model, osmc_gains(*error_model, config)) {}
 
-Osmc::Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+Osmc::Osmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model,
            std::vector<Matrix24> gains)
     : Osmc(config, error_model, make_schedule(*error_model, config, std::move(gains))) {}
 

@@ -9,16 +9,22 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace smcbench {
 
 namespace fs = std::filesystem;
 
+namespace {
+// The system's text for an errno value (thread-safe, unlike std::strerror).
+std::string system_reason(int error) { return std::generic_category().message(error); }
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw OutputError("cannot write " + path + ": " + std::strerror(errno));
+    throw OutputError("cannot write " + path + ": " + system_reason(errno));
   }
   const char* data = content.data();
   std::size_t left = content.size();
@@ -29,7 +35,7 @@ void write_file_atomically(const std::string& path, const std::string& content) 
       const int error = errno;
       ::close(fd);
       ::unlink(temporary.c_str());
-      throw OutputError("cannot write " + path + ": " + std::strerror(error));
+      throw OutputError("cannot write " + path + ": " + system_reason(error));
     }
     data += n;
     left -= static_cast<std::size_t>(n);
@@ -37,12 +43,12 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    throw OutputError("cannot write " + path + ": " + std::strerror(error));
+    throw OutputError("cannot write " + path + ": " + system_reason(error));
   }
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    throw OutputError("cannot write " + path + ": " + std::strerror(error));
+    throw OutputError("cannot write " + path + ": " + system_reason(error));
   }
   // The rename itself reaches the disk with the directory (best effort: not every file system
   // lets a directory be opened for fsync).

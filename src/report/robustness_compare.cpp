@@ -66,6 +66,7 @@ SweepOutput read_sweep(const fs::path& dir) {
 std::vector<SweepOutput> read_set(const std::string& path) {
   const std::vector<std::string> dirs = finished_sweeps_in(path);
   std::vector<SweepOutput> set;
+  set.reserve(dirs.size());
   for (const auto& d : dirs) set.push_back(read_sweep(d));
   return set;
 }

@@ -28,10 +28,7 @@ void Plant::advance(ArmState& y, double t0, double period, int substeps,
   Eigen::Vector2d d_start = disturbances.deterministic(t_start);
   for (int j = 0; j < substeps; ++j) {
     const double t = t0 + j * h;
-    if (t != t_start) {
-      t_start = t;
-      d_start = disturbances.deterministic(t);
-    }
+    if (t != t_start) d_start = disturbances.deterministic(t);
     const double t_mid = t + half, t_end = t + h;
     const Eigen::Vector2d d_mid = disturbances.deterministic(t_mid);
     const Eigen::Vector2d d_end = disturbances.deterministic(t_end);

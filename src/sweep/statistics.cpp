@@ -8,6 +8,13 @@
 namespace smcbench {
 namespace {
 
+// ln n! through lgamma_r: std::lgamma writes the global signgam, a data race when summaries are
+// computed from several threads.
+double log_factorial(std::int64_t n) {
+  int sign = 0;
+  return ::lgamma_r(static_cast<double>(n) + 1.0, &sign);
+}
+
 // P(X ≥ k) for X ~ Binomial(n, p), summed in log space.
 double upper_tail(std::int64_t k, std::int64_t n, double p) {
   if (k <= 0) return 1.0;
@@ -15,10 +22,9 @@ double upper_tail(std::int64_t k, std::int64_t n, double p) {
   if (p >= 1.0) return 1.0;
   double sum = 0.0;
   const double lp = std::log(p), lq = std::log1p(-p);
-  const double lgn = std::lgamma(static_cast<double>(n) + 1.0);
+  const double lgn = log_factorial(n);
   for (std::int64_t j = k; j <= n; ++j) {
-    const double lt = lgn - std::lgamma(static_cast<double>(j) + 1.0) -
-                      std::lgamma(static_cast<double>(n - j) + 1.0) + j * lp + (n - j) * lq;
+    const double lt = lgn - log_factorial(j) - log_factorial(n - j) + j * lp + (n - j) * lq;
     sum += std::exp(lt);
   }
   return std::min(1.0, sum);
@@ -136,6 +142,7 @@ double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b
   const std::size_t na = a.size(), nb = b.size();
   if (na == 0 || nb == 0) return 1.0;
   std::vector<std::pair<double, int>> all;
+  all.reserve(na + nb);
   for (double x : a) all.emplace_back(x, 0);
   for (double x : b) all.emplace_back(x, 1);
   std::sort(all.begin(), all.end());

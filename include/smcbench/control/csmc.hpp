@@ -13,7 +13,7 @@ namespace smcbench {
 
 class Csmc final : public SlidingModeController {
  public:
-  Csmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model);
+  Csmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model);
   std::unique_ptr<Controller> clone() const override;
   Eigen::Vector2d compute(int k, const Eigen::Vector4d& x) override;
 };

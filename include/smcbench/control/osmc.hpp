@@ -29,9 +29,9 @@ std::vector<Matrix24> osmc_gains(const ErrorModel& model, const ControllerConfig
 
 class Osmc final : public SlidingModeController {
  public:
-  Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model);
+  Osmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model);
   /// With a given gain schedule (tests and benchmarks build one by hand).
-  Osmc(const ControllerConfig& config, std::shared_ptr<const ErrorModel> error_model,
+  Osmc(const ControllerConfig& config, const std::shared_ptr<const ErrorModel>& error_model,
        std::vector<Matrix24> gains);
   std::unique_ptr<Controller> clone() const override;
   void reset() override;
