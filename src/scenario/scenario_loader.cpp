@@ -752,6 +752,19 @@ Override parse_override(const std::string& argument) {
   return Override{argument.substr(0, eq), argument.substr(eq + 1)};
 }
 
+namespace {
+// The scenario of a YAML tree: every key read (unknown ones are errors), the rest defaults.
+Scenario read_tree(const YAML::Node& root, Locator& locator) {
+  Scenario scenario;
+  scenario.controllers.clear();
+  YamlReader reader(root, locator);
+  visit_scenario(reader, scenario);
+  reader.finish();
+  if (!root["controllers"]) scenario.controllers = default_controllers();
+  return scenario;
+}
+}  // namespace
+
 Scenario load_scenario_text(const std::string& yaml, const std::string& source,
                             const std::vector<Override>& overrides) {
   YAML::Node root;
@@ -771,23 +784,12 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& source,
   }
   const auto resolved = [&root, &source]() {
     Locator plain(source, {});
-    Scenario s;
-    s.controllers.clear();
-    YamlReader reader(root, plain);
-    visit_scenario(reader, s);
-    reader.finish();
-    if (!root["controllers"]) s.controllers = default_controllers();
-    return YAML::Load(scenario_to_json(s).dump());
+    return YAML::Load(scenario_to_json(read_tree(root, plain)).dump());
   };
   for (const Override& o : overrides) apply_override(root, o, resolved);
 
   Locator locator(source, overrides);
-  Scenario scenario;
-  scenario.controllers.clear();
-  YamlReader reader(root, locator);
-  visit_scenario(reader, scenario);
-  reader.finish();
-  if (!root["controllers"]) scenario.controllers = default_controllers();
+  Scenario scenario = read_tree(root, locator);
   validate(scenario, locator);
   return scenario;
 }
