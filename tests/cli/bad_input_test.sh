@@ -17,7 +17,6 @@ snapshot() { (cd "$work" && find . -printf '%p %s %T@\n' | sort | md5sum); }
 
 # expect_bad REGEX ARGS…: exit 2, one line of stderr matching REGEX, nothing changed in $work.
 expect_bad() {
-  [ -z "${TIMING:-}" ] || echo "$(date +%s.%N) $*" >&2
   local regex=$1
   shift
   cases=$((cases + 1))
@@ -53,10 +52,16 @@ mkdir -p "$work/not_a_run/sub"
 echo "x" >"$work/a_file"
 printf 'this is not a database, only text long enough to be a bad header......................\n' >"$work/corrupt.sqlite"
 mkdir -p "$work/readonly"
-readonly_mounted=0
-if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o ro,size=64k smcbench-ro "$work/readonly" 2>/dev/null; then
-  readonly_mounted=1
-  trap 'umount "$work/readonly" 2>/dev/null || true' EXIT
+# Unwritable: a read-only tmpfs as root (root ignores permission bits), else a 555 directory.
+readonly_mounted=0 readonly_usable=1
+if [ "$(id -u)" -eq 0 ]; then
+  if mount -t tmpfs -o ro,size=64k smcbench-ro "$work/readonly" 2>/dev/null; then
+    readonly_mounted=1
+    trap 'umount "$work/readonly" 2>/dev/null || true' EXIT
+  else
+    readonly_usable=0
+    echo "bad_input_test: cannot mount a read-only tmpfs here; the unwritable-output cases are skipped"
+  fi
 else
   chmod 555 "$work/readonly"
 fi
@@ -111,9 +116,11 @@ expect_bad "a_file is not a directory" simulate "$nominal" --out "$work/a_file/s
 expect_bad "a_file is not a directory" sweep "$sweep_yaml" --out "$work/a_file/sub" --runs 4
 expect_bad "a_file is not a directory" report "$work/done" --out "$work/a_file"
 expect_bad "a_file is not a directory" merge "$work/shard" --out "$work/a_file/merged"
-expect_bad "readonly is not writable" sweep "$sweep_yaml" --out "$work/readonly/run" --runs 4
-expect_bad "readonly is not writable" simulate "$nominal" --out "$work/readonly/run" --no-figures
-expect_bad "readonly is not writable" report "$work/done" --out "$work/readonly/report"
+if [ "$readonly_usable" -eq 1 ]; then
+  expect_bad "readonly is not writable" sweep "$sweep_yaml" --out "$work/readonly/run" --runs 4
+  expect_bad "readonly is not writable" simulate "$nominal" --out "$work/readonly/run" --no-figures
+  expect_bad "readonly is not writable" report "$work/done" --out "$work/readonly/report"
+fi
 
 # 5. Directories that are not (finished) runs.
 expect_bad "not_a_run is not a sweep output .* and holds none" report "$work/not_a_run" --out "$work/report"
@@ -129,6 +136,6 @@ expect_bad "corrupt.sqlite" report "$work/done" --out "$work/report" --history "
 expect_bad "a_file" report "$work/done" --out "$work/report" --benchmarks "$work/a_file"
 expect_bad "policy" compare "$work/done" "$work/done" --policy "$work/a_file"
 
-[ "$readonly_mounted" -eq 1 ] && umount "$work/readonly"
+if [ "$readonly_mounted" -eq 1 ]; then umount "$work/readonly"; fi
 echo "bad_input_test: $cases cases, $failures failed"
 [ "$failures" -eq 0 ]
