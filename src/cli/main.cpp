@@ -503,9 +503,17 @@ int command_report(const std::vector<std::string>& dirs, const std::string& out,
   const std::string python = find_plotting_python();
   // Built in a sibling directory and moved into place at the end: a failed or killed report
   // leaves the previous one whole.
-  const fs::path target = fs::absolute(out);
+  const fs::path target = fs::absolute(out).lexically_normal();
   const fs::path partial = target.string() + ".partial";
   std::error_code ec;
+  // The directory is replaced whole at the end: never one that holds anything but a report
+  // (`--out .` or `--out ~` must not cost the user their files).
+  if (fs::is_directory(target, ec) && !fs::is_empty(target, ec) &&
+      !(fs::exists(target / "index.html", ec) && fs::exists(target / "verdict.txt", ec))) {
+    throw UsageError("report --out " + out +
+                     ": the directory exists and is not a report (no index.html and verdict.txt); "
+                     "it would be replaced: choose a new or empty directory");
+  }
   fs::remove_all(partial, ec);
   ReportInputs inputs;
   inputs.run_dirs = dirs;

@@ -125,6 +125,8 @@ fi
 # 5. Directories that are not (finished) runs.
 expect_bad "not_a_run is not a sweep output .* and holds none" report "$work/not_a_run" --out "$work/report"
 expect_bad "a_file is not a directory" report "$work/a_file" --out "$work/report"
+expect_bad "the directory exists and is not a report" report "$work/done" --out "$work/not_a_run"
+expect_bad "the directory exists and is not a report" report "$work/done" --out "$work"
 expect_bad "shard holds an unfinished sweep" report "$work/shard" --out "$work/report"
 expect_bad "missing is not a directory" report "$work/missing" --out "$work/report"
 expect_bad "not_a_run is not a sweep output" compare "$work/done" "$work/not_a_run"
