@@ -15,6 +15,16 @@ function(smcbench_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A bash test of the smcbench binary: SCRIPT BINARY SOURCE_DIR WORK_DIR, plus any properties.
+function(smcbench_cli_script_test name script)
+  add_test(NAME ${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:smcbench_cli>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name}_work)
+  if(ARGN)
+    set_tests_properties(${name} PROPERTIES ${ARGN})
+  endif()
+endfunction()
+
 smcbench_test(model_test model/two_link_arm_test.cpp model/lagrangian_reference_test.cpp)
 smcbench_test(reference_test reference/reference_trajectory_test.cpp)
 smcbench_test(sim_test sim/rk4_test.cpp sim/closed_loop_test.cpp sim/random_stream_test.cpp)
@@ -48,9 +58,7 @@ add_test(NAME cli.simulate_and_errors
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.cmake)
 
 # Bad input at the command line: exit 2, one line naming the culprit, nothing written.
-add_test(NAME cli.bad_input_exits_2_naming_the_culprit
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:smcbench_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bad_input_work)
+smcbench_cli_script_test(cli.bad_input_exits_2_naming_the_culprit cli/bad_input_test.sh)
 
 # A separate project finds the installed package and links smcbench::smcbench.
 add_test(NAME install.find_package_consumer
@@ -67,15 +75,10 @@ add_test(NAME sweep.mpi_two_ranks_match_one_process
 set_tests_properties(sweep.mpi_two_ranks_match_one_process PROPERTIES TIMEOUT 900 SKIP_REGULAR_EXPRESSION "SKIP: ")
 
 # Interrupt and resume, shards and merge: the same files as an uninterrupted single run.
-add_test(NAME sweep.resume_and_merge_are_identical
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/resume_test.sh $<TARGET_FILE:smcbench_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume_work)
+smcbench_cli_script_test(sweep.resume_and_merge_are_identical sweep/resume_test.sh)
 
 # SIGKILL at random moments and a full disk: never a half-written result, and resume is exact.
-add_test(NAME sweep.survives_sigkill_and_a_full_disk
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/kill_test.sh $<TARGET_FILE:smcbench_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_work)
-set_tests_properties(sweep.survives_sigkill_and_a_full_disk PROPERTIES TIMEOUT 600)
+smcbench_cli_script_test(sweep.survives_sigkill_and_a_full_disk sweep/kill_test.sh TIMEOUT 600)
 
 # The performance gate itself (bench/gate.py over compare.py) on synthetic slowdowns.
 add_test(NAME bench.gate_fails_on_slowdown_not_on_noise
@@ -84,12 +87,7 @@ add_test(NAME bench.gate_fails_on_slowdown_not_on_noise
 set_tests_properties(bench.gate_fails_on_slowdown_not_on_noise PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
 
 # The robustness regression gate `smcbench compare`.
-add_test(NAME report.compare_flags_the_worse_controller_only
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/compare_test.sh $<TARGET_FILE:smcbench_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compare_work)
+smcbench_cli_script_test(report.compare_flags_the_worse_controller_only report/compare_test.sh)
 
 # `smcbench report` end to end, and the page in headless Chromium (skipped, saying so, without it).
-add_test(NAME report.renders_html_markdown_and_history
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.sh $<TARGET_FILE:smcbench_cli>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_work)
-set_tests_properties(report.renders_html_markdown_and_history PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")
+smcbench_cli_script_test(report.renders_html_markdown_and_history report/report_test.sh TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")

@@ -15,12 +15,11 @@ ControllerSet design_controllers(const Scenario& scenario, DesignFailures failur
   for (const ControllerConfig& config : scenario.controllers) {
     try {
       set.prototypes.push_back(make_controller(config, set.error_model));
-      set.design_errors.emplace_back();
     } catch (const std::exception& e) {
-      const std::string reason = "controller '" + config.name + "': " + e.what();
-      if (failures == DesignFailures::kThrow) throw std::runtime_error(reason);
+      if (failures == DesignFailures::kThrow) {
+        throw std::runtime_error("controller '" + config.name + "': " + e.what());
+      }
       set.prototypes.push_back(nullptr);
-      set.design_errors.push_back(reason);
     }
   }
   return set;

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "smcbench/control/controller.hpp"
@@ -13,13 +12,12 @@ namespace smcbench {
 
 struct ControllerSet {
   std::shared_ptr<const ErrorModel> error_model;
-  std::vector<std::unique_ptr<Controller>> prototypes;  ///< in scenario order
-  /// With DesignFailures::kRecord: why prototype i is null ("" when it was designed).
-  std::vector<std::string> design_errors;
+  /// In scenario order; with DesignFailures::kRecord, null for a controller that failed.
+  std::vector<std::unique_ptr<Controller>> prototypes;
 };
 
 /// What a failed controller design does: throw (a scenario as given), or leave that prototype
-/// null with its reason (a sampled sweep run, which records the controller as failed).
+/// null (a sampled sweep run, which records the controller as failed).
 enum class DesignFailures { kThrow, kRecord };
 
 /// Builds the error model from the scenario's nominal model, reference and Te, then every
