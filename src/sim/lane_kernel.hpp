@@ -5,6 +5,7 @@
 // disturbance terms are written here.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 #include <xsimd/xsimd.hpp>
@@ -31,6 +32,30 @@ struct LaneOps<xsimd::batch<double, Arch>> {
   static Mask land(const Mask& a, const Mask& b) { return a && b; }
   static Mask lor(const Mask& a, const Mask& b) { return a || b; }
   static Mask lnot(const Mask& a) { return !a; }
+};
+
+/// sin and cos of a batch with one argument reduction (model/arm_dynamics.hpp's SinCos).
+template <typename Arch>
+struct SinCos<xsimd::batch<double, Arch>> {
+  using T = xsimd::batch<double, Arch>;
+  static void eval(const T& x, T& s, T& c) {
+    const auto sc = xsimd::sincos(x);
+    s = sc.first;
+    c = sc.second;
+  }
+};
+
+/// tanh of a batch. Where |x| ≥ 22, tanh x rounds to ±1 (xsimd's 1 − 2/(1 + e^{2x}) gives
+/// exactly that, as does glibc's tanh), and at the joint speeds of a moving arm (|q̇| ≥ 0.022
+/// rad/s) that holds in every lane: the exponential is skipped then. A lane's value never
+/// depends on the others: the shortcut returns what the full evaluation would.
+template <typename Arch>
+struct Tanh<xsimd::batch<double, Arch>> {
+  using T = xsimd::batch<double, Arch>;
+  static T eval(const T& x) {
+    if (xsimd::all(xsimd::abs(x) >= T(22.0))) return xsimd::copysign(T(1.0), x);
+    return xsimd::tanh(x);
+  }
 };
 
 template <typename Arch>
@@ -60,16 +85,21 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
   T noise1(0.0), noise2(0.0);
   const T tau0(t0);
   const T two_pi(2.0 * M_PI);
-  // τ_a(t) + noise + τ_dist(t), in the order of the scalar path (plant.cpp).
-  const auto force = [&](const T& t, T& tau1, T& tau2) {
-    T a1 = command1, a2 = command2;
+  // τ_a(t): the held command, or its first-order lag (SPEC §10).
+  const auto actuator = [&](const T& t, T& a1, T& a2) {
+    a1 = command1;
+    a2 = command2;
     if (blk.lagged) {
       // SPEC §10: τ_a(t) = τc + (τ_a(t0) − τc) e^{−(t − t0)/T_a} on the lanes that have a lag.
       const T decay = xsimd::exp(-(t - tau0) / lag_divisor);
       a1 = Ops::select(lagged_lanes, command1 + (start1 - command1) * decay, command1);
       a2 = Ops::select(lagged_lanes, command2 + (start2 - command2) * decay, command2);
     }
-    T d1(0.0), d2(0.0);
+  };
+  // τ_dist(t): the deterministic disturbance terms (white noise is held per cell, below).
+  const auto disturbance = [&](const T& t, T& d1, T& d2) {
+    d1 = T(0.0);
+    d2 = T(0.0);
     for (int i = 0; i < blk.terms; ++i) {
       const LaneTerm& c = blk.term[i];
       switch (c.type) {
@@ -100,6 +130,12 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
         case DisturbanceType::kWhiteNoise: break;
       }
     }
+  };
+  // τ_a(t) + noise + τ_dist(t), in the order of the scalar path (plant.cpp).
+  const auto force = [&](const T& t, T& tau1, T& tau2) {
+    T a1, a2, d1, d2;
+    actuator(t, a1, a2);
+    disturbance(t, d1, d2);
     tau1 = a1 + noise1 + d1;
     tau2 = a2 + noise2 + d2;
   };
@@ -116,11 +152,28 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
     noise2 = T::load_aligned(n2);
   };
   if (blk.method == Integrator::kRk4) {
+    // RK4's stage times are the same in every lane, and a step evaluates τ_dist at three of
+    // them (t, t + h/2 twice, t + h, which is often the next step's t): τ_dist is kept for the
+    // last stage time and reused while it repeats exactly (the same values, so the same bits).
+    double cached_time = NAN;
+    T cached1(0.0), cached2(0.0);
+    const auto cached_force = [&](const T& t, T& tau1, T& tau2) {
+      T a1, a2;
+      actuator(t, a1, a2);
+      tau1 = a1 + noise1 + cached1;
+      tau2 = a2 + noise2 + cached2;
+    };
     for_each_rk4_step(t0, period, blk.substeps, blk.cells, blk.noisy,
                       [&](double t, double h, int m) {
                         load_noise(m);
                         const auto f = [&](double stage_time, const Vec4<T>& s) {
-                          return arm_derivative(p, form, T(stage_time), s, force);
+                          const T stage(stage_time);
+                          // NaN never compares equal, so the first stage computes it.
+                          if (!(stage_time == cached_time)) {
+                            disturbance(stage, cached1, cached2);
+                            cached_time = stage_time;
+                          }
+                          return arm_derivative(p, form, stage, s, cached_force);
                         };
                         y = rk4_step(f, t, y, h);
                       });

@@ -1,13 +1,16 @@
 #include "smcbench/sweep/scenario_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "smcbench/control/controller_set.hpp"
 #include "smcbench/io/atomic_file.hpp"
 #include "smcbench/scenario/scenario_json.hpp"
 #include "smcbench/sim/closed_loop.hpp"
+#include "smcbench/sim/lane_loop.hpp"
 
 namespace smcbench {
 
@@ -36,10 +39,31 @@ std::vector<ControllerRun> run_scenario(const Scenario& scenario, std::uint64_t 
   return runs;
 }
 
-std::vector<Trajectory> simulate_twins(const Scenario& scenario, const ControllerSet& set) {
+std::vector<Trajectory> simulate_twins(const Scenario& scenario, const ControllerSet& set,
+                                       int lanes) {
   const ClosedLoop twin_loop(twin_scenario(scenario), scenario.sweep.seed, 0);
-  std::vector<Trajectory> twins(set.prototypes.size());
-  for (std::size_t c = 0; c < set.prototypes.size(); ++c) {
+  const std::size_t count = set.prototypes.size();
+  std::vector<Trajectory> twins(count);
+  if (lanes > 1) {
+    // Controller c is lane c mod W of batch c / W, every lane on the same twin plant.
+    const LaneKernelInfo kernel = lane_kernel(lanes);
+    const auto width = static_cast<std::size_t>(kernel.width);
+    for (std::size_t first = 0; first < count; first += width) {
+      const std::size_t n = std::min(width, count - first);
+      const LaneClosedLoop batch(std::vector<const ClosedLoop*>(n, &twin_loop), kernel);
+      std::unique_ptr<Controller> owned[kMaxLanes];
+      Controller* controllers[kMaxLanes] = {};
+      Trajectory* outputs[kMaxLanes] = {};
+      for (std::size_t l = 0; l < n; ++l) {
+        if (set.prototypes[first + l] == nullptr) continue;
+        controllers[l] = (owned[l] = set.prototypes[first + l]->clone()).get();
+        outputs[l] = &twins[first + l];
+      }
+      batch.run(controllers, outputs);
+    }
+    return twins;
+  }
+  for (std::size_t c = 0; c < count; ++c) {
     if (set.prototypes[c] == nullptr) continue;
     auto controller = set.prototypes[c]->clone();
     twin_loop.run(*controller, twins[c]);

@@ -78,9 +78,11 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
 
   // Designed once, shared read-only by every thread (unless the sweep changes the design), and
   // so are the twins (SPEC §6b) unless the sweep changes them.
+  // The lane width (1: the scalar path) is the twins' as well as the runs'.
+  const int width = sweep_lane_width(scenario, options.lanes);
   const ControllerSet shared = design_controllers(scenario);
   const std::vector<Trajectory> shared_twins =
-      sampler.changes_twin() ? std::vector<Trajectory>{} : simulate_twins(scenario, shared);
+      sampler.changes_twin() ? std::vector<Trajectory>{} : simulate_twins(scenario, shared, width);
   std::atomic<std::int64_t> done{already};
   // The first failure: a run that could not be set up (wrapped with its index), or the
   // progress/checkpoint callback (e.g. the disk is full), rethrown as is after the loop.
@@ -127,7 +129,6 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
   // SIMD lanes (issue 16): blocks of `width` consecutive run indices, one run per lane. A block
   // is a fixed set of indices whatever the thread count, and a lane's result never depends on
   // the other lanes, so runs.csv is the same for any --threads, shard or resume.
-  const int width = sweep_lane_width(scenario, options.lanes);
   const LaneKernelInfo kernel = lane_kernel(width);
   if (width > 1) {
 #pragma omp parallel num_threads(std::max(1, options.threads))
@@ -183,10 +184,17 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
         }
         if (lanes.empty() || failed.load()) continue;
         try {
-          std::vector<const ClosedLoop*> loops;
+          std::vector<const ClosedLoop*> loops, twin_loops;
           loops.reserve(lanes.size());
-          for (const LaneRun& r : lanes) loops.push_back(r.loop.get());
+          for (const LaneRun& r : lanes) {
+            loops.push_back(r.loop.get());
+            if (r.twin_loop) twin_loops.push_back(r.twin_loop.get());
+          }
           const LaneClosedLoop lane_loop(loops, kernel);
+          // The runs' own twins (a sweep that changes them), side by side like the runs.
+          std::unique_ptr<LaneClosedLoop> twin_lane_loop;
+          if (!twin_loops.empty())
+            twin_lane_loop = std::make_unique<LaneClosedLoop>(twin_loops, kernel);
           for (std::size_t c = 0; c < count; ++c) {
             Controller* controllers[kMaxLanes] = {};
             Trajectory* outputs[kMaxLanes] = {};
@@ -209,17 +217,20 @@ SweepResult run_sweep(const Scenario& scenario, const SweepOptions& options) {
               outputs[l] = &trajectories[l];
             }
             lane_loop.run(controllers, outputs);
+            if (twin_lane_loop) {
+              // Every lane has its twin (changes_twin is the sweep's, not a run's); run() resets
+              // the controllers first.
+              Trajectory* twin_outputs[kMaxLanes] = {};
+              for (std::size_t l = 0; l < lanes.size(); ++l) {
+                if (controllers[l] != nullptr) twin_outputs[l] = &own_twins[l];
+              }
+              twin_lane_loop->run(controllers, twin_outputs);
+            }
             for (std::size_t l = 0; l < lanes.size(); ++l) {
               if (controllers[l] == nullptr) continue;
               LaneRun& r = lanes[l];
               ControllerOutcome& outcome = result.runs[static_cast<std::size_t>(r.i)].outcomes[c];
-              const Trajectory* twin = nullptr;
-              if (r.twin_loop) {
-                r.twin_loop->run(*controllers[l], own_twins[l]);
-                twin = &own_twins[l];
-              } else {
-                twin = &shared_twins[c];
-              }
+              const Trajectory* twin = r.twin_loop ? &own_twins[l] : &shared_twins[c];
               const Trajectory& trajectory = trajectories[l];
               outcome.diverged_at = trajectory.diverged_at;
               outcome.metrics = compute_metrics(trajectory, r.scenario.simulation, twin);

@@ -14,6 +14,7 @@
 #include "smcbench/metrics/metric_table.hpp"
 #include "smcbench/scenario/scenario_loader.hpp"
 #include "smcbench/sim/lane_loop.hpp"
+#include "smcbench/sweep/scenario_run.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
 
 namespace smcbench {
@@ -159,6 +160,32 @@ TEST_P(Lanes, DivergedLanesAreMaskedAndRecordedAsTheScalarPathDoes) {
   EXPECT_EQ(scalar.trajectories[0].status, RunStatus::kOk);
 }
 
+TEST_P(Lanes, TwinsSideBySideAgreeWithTwinsOneAtATime) {
+  // The twins of a sweep's controllers (SPEC §6b) share a batch, one controller per lane; the
+  // nightly set has 7, so at W = 2 and 4 the last batch is partial.
+  // A controller whose scalar twin moves by more than that when q1(0) moves by one ulp
+  // (osmc_eq42, as in the sweep comparison below) is held to its status and length only.
+  const Scenario s = shipped("nightly");
+  Scenario perturbed = s;
+  perturbed.initial.q[0] = std::nextafter(perturbed.initial.q[0], 2.0);
+  const ControllerSet set = design_controllers(s);
+  const std::vector<Trajectory> alone = simulate_twins(s, set, 1);
+  const std::vector<Trajectory> nudged = simulate_twins(perturbed, set, 1);
+  const std::vector<Trajectory> lanes = simulate_twins(s, set, GetParam());
+  ASSERT_EQ(alone.size(), set.prototypes.size());
+  ASSERT_EQ(lanes.size(), alone.size());
+  int compared = 0;
+  for (std::size_t c = 0; c < alone.size(); ++c) {
+    const std::string name = set.prototypes[c]->name();
+    EXPECT_EQ(lanes[c].size, s.steps() + 1) << name;
+    EXPECT_EQ(lanes[c].status, alone[c].status) << name;
+    if (relative_difference(alone[c], nudged[c]) >= 1e-10) continue;
+    EXPECT_LT(relative_difference(alone[c], lanes[c]), 1e-10) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryWidth, Lanes, ::testing::Values(2, 4, 8),
                          [](const ::testing::TestParamInfo<int>& p) {
                            return "w" + std::to_string(p.param);
@@ -246,6 +273,24 @@ TEST(LaneSweep, AgreesWithTheReferenceSweepOnASampleOfShippedRuns) {
     // and pairs are compared metric by metric in every scenario.
     EXPECT_GE(n.compared, 5) << name;
   }
+}
+
+TEST(LaneSweep, AgreesWithTheReferenceSweepWhenTheSweepChangesTheTwins) {
+  // A sampled model parameter changes every run's design and twin: the lanes then run the runs'
+  // own twins side by side as well.
+  Scenario fast = shipped("mass_sweep");
+  fast.sweep.runs = 10;
+  ParameterDistribution model_m2 = fast.sweep.parameters.front();
+  model_m2.path = "model.m2";
+  fast.sweep.parameters.push_back(model_m2);
+  Scenario reference = fast;
+  reference.simulation.integrator = Integrator::kRk4;
+  reference.simulation.substeps = 50;
+  Scenario perturbed = reference;
+  perturbed.initial.q[0] = std::nextafter(perturbed.initial.q[0], 2.0);
+  const Agreement n =
+      expect_agreement(sweep(reference, 1, 1), sweep(perturbed, 1, 1), sweep(fast, 0, 1));
+  EXPECT_GE(n.compared, 10);
 }
 
 TEST(LaneSweep, IsTheSameForAnyThreadCount) {

@@ -8,8 +8,9 @@
 // d = m2 l2², e = d + J2, g1 = (m1+m2) l1 g, g2 = m2 l2 g; b21 and g2 carry the seed_literal
 // typos). TwoLinkArm::forward_dynamics is this function at T = double: there is one copy of the
 // physics. The operations are written in the order of the Eigen expressions they replaced, so the
-// double instance is bit-identical to them. sin, cos and tanh are found by argument-dependent
-// lookup (std:: for double, xsimd:: for a batch). Allocation-free, branch-free in the state.
+// double instance is bit-identical to them. sin, cos and tanh go through SinCos<T> and Tanh<T>
+// (std:: for double; the lane kernel specialises them for SIMD batches). Allocation-free,
+// branch-free in the state.
 #pragma once
 
 #include <cmath>
@@ -33,16 +34,37 @@ struct ArmForm {
   bool coulomb[2] = {false, false};  ///< some Coulomb coefficient of joint i is ≠ 0
 };
 
+/// sin x and cos x of one angle. For double, std::sin and std::cos (GCC fuses them into one
+/// sincos call); the lane kernel specialises it for SIMD batches with xsimd::sincos, which
+/// reduces the argument once for both (the range reduction is a third of a vector sin's cost).
+template <typename T>
+struct SinCos {
+  static void eval(const T& x, T& s, T& c) {
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+  }
+};
+
+/// tanh x (the smoothed Coulomb term). std::tanh for double; the lane kernel specialises it.
+template <typename T>
+struct Tanh {
+  static T eval(const T& x) {
+    using std::tanh;
+    return tanh(x);
+  }
+};
+
 /// q̈ = B(q)⁻¹ (τ − C q̇ − G − F) for q, q̇, τ given per joint; writes ddq[0], ddq[1].
 template <typename T>
 inline void arm_forward_dynamics(const ArmCoefficients<T>& p, const ArmForm& form, const T& q1,
                                  const T& q2, const T& dq1, const T& dq2, const T& tau1,
                                  const T& tau2, T& ddq1, T& ddq2) {
-  using std::cos;
-  using std::sin;
-  using std::tanh;
-  // ArmTrig: one sin/cos per angle, cos(q1 + q2) by the addition formula.
-  const T s1 = sin(q1), c1 = cos(q1), s2 = sin(q2), c2 = cos(q2);
+  // One sin/cos per angle, cos(q1 + q2) by the addition formula.
+  T s1, c1, s2, c2;
+  SinCos<T>::eval(q1, s1, c1);
+  SinCos<T>::eval(q2, s2, c2);
   const T c12 = c1 * c2 - s1 * s2;
   // B(q) (seed eq. 2).
   const T B00 = p.a + 2.0 * p.b * c2;
@@ -81,8 +103,8 @@ inline void arm_forward_dynamics(const ArmCoefficients<T>& p, const ArmForm& for
     // arm has it.
     T f1 = p.viscous[0] * dq1;
     T f2 = p.viscous[1] * dq2;
-    if (form.coulomb[0]) f1 += p.coulomb[0] * tanh(dq1 * 1e3);
-    if (form.coulomb[1]) f2 += p.coulomb[1] * tanh(dq2 * 1e3);
+    if (form.coulomb[0]) f1 += p.coulomb[0] * Tanh<T>::eval(dq1 * 1e3);
+    if (form.coulomb[1]) f2 += p.coulomb[1] * Tanh<T>::eval(dq2 * 1e3);
     rhs1 -= f1;
     rhs2 -= f2;
   }
