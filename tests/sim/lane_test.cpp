@@ -119,22 +119,30 @@ TEST_P(Lanes, AgreeWithTheScalarPathOnEveryPerturbation) {
 }
 
 TEST_P(Lanes, ALaneDoesNotDependOnItsBatch) {
+  // Bit for bit, on both integrators: the adaptive one keeps a step size per lane, and the
+  // batch-wide shortcuts (tanh where every lane saturates, τ_dist kept across RK4 stages) give
+  // the values a lane would compute alone.
   const LaneKernelInfo kernel = lane_kernel(GetParam());
-  std::vector<Scenario> scenarios;
-  for (int run = 0; run < kernel.width; ++run) {
-    scenarios.push_back(everything(run));
-    scenarios.back().simulation.integrator = Integrator::kAdaptive;
-  }
-  Runs full = prepare(scenarios, 0), alone = prepare(scenarios, 0);
-  run_lanes(full, kernel, 0, scenarios.size());
-  const std::size_t last = scenarios.size() - 1;
-  run_lanes(alone, kernel, last, 1);
-  const Trajectory& a = full.trajectories[last];
-  const Trajectory& b = alone.trajectories[last];
-  ASSERT_EQ(a.size, b.size);
-  for (int k = 0; k < a.size; ++k) {
-    ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
-        << k;
+  for (const Integrator integrator : {Integrator::kRk4, Integrator::kAdaptive}) {
+    std::vector<Scenario> scenarios;
+    for (int run = 0; run < kernel.width; ++run) {
+      scenarios.push_back(everything(run));
+      scenarios.back().simulation.integrator = integrator;
+    }
+    Runs full = prepare(scenarios, 0), alone = prepare(scenarios, 0);
+    run_lanes(full, kernel, 0, scenarios.size());
+    const std::size_t last = scenarios.size() - 1;
+    run_lanes(alone, kernel, last, 1);
+    const Trajectory& a = full.trajectories[last];
+    const Trajectory& b = alone.trajectories[last];
+    ASSERT_EQ(a.size, b.size);
+    for (int k = 0; k < a.size; ++k) {
+      ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
+          << k << " integrator " << static_cast<int>(integrator);
+      ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].dq,
+                b.samples[static_cast<std::size_t>(k)].dq)
+          << k << " integrator " << static_cast<int>(integrator);
+    }
   }
 }
 
