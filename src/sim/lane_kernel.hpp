@@ -153,7 +153,7 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
   };
   if (blk.method == Integrator::kRk4) {
     // RK4's stage times are the same in every lane, and a step evaluates τ_dist at three of
-    // them (t, t + h/2 twice, t + h, which is often the next step's t): τ_dist is kept for the
+    // them (t, t + h/2 twice, t + h, which may equal the next step's t): τ_dist is kept for the
     // last stage time and reused while it repeats exactly (the same values, so the same bits).
     double cached_time = NAN;
     T cached1(0.0), cached2(0.0);
