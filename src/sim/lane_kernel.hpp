@@ -34,27 +34,68 @@ struct LaneOps<xsimd::batch<double, Arch>> {
   static Mask lnot(const Mask& a) { return !a; }
 };
 
-/// sin and cos of a batch with one argument reduction (model/arm_dynamics.hpp's SinCos).
+/// The angle of a batch brought into [−π, π], lane by lane: x − 2πk with k the integer nearest
+/// x/2π, 2π split in three parts (Cody–Waite: 2π = C1 + C2 + C3, C1 and C2 of 32 significant
+/// bits, so k·C1 and k·C2 are exact for |k| < 2^20). xsimd chooses its own argument reduction
+/// for the whole batch from the largest |x| in it (a lane beyond 20π, or one that is not finite,
+/// switches every lane to another method, which rounds differently); within [−π, π] its methods
+/// agree bit for bit, so after this a lane's sin and cos depend on its own angle only, whatever
+/// its batch-mates hold. Lanes with |x| > 1e6 or not finite (a blowing-up run, diverged by the
+/// end of the period) are `wild`: they are reduced as 0 and their results set to NaN.
+template <typename Arch>
+struct LaneAngle {
+  using T = xsimd::batch<double, Arch>;
+  T reduced;
+  xsimd::batch_bool<double, Arch> wild;
+  explicit LaneAngle(const T& x) {
+    constexpr double kC1 = 6.2831853069365025;      // 2π to 32 bits
+    constexpr double kC2 = 2.4308402025215864e-10;  // the next 32 bits
+    constexpr double kC3 = 8.089064995183803e-21;   // the rest
+    constexpr double kInverse = 0.15915494309189535;
+    wild = !(xsimd::abs(x) <= T(1e6));  // true for NaN as well
+    const T tame = xsimd::select(wild, T(0.0), x);
+    // The nearest integer by the 1.5 · 2^52 shift (exact in round-to-nearest for |k| < 2^51;
+    // xsimd::nearbyint's AVX-512 intrinsic trips GCC 12's -Wuninitialized in its own header).
+    const T shift(6755399441055744.0);
+    const T k = (tame * T(kInverse) + shift) - shift;
+    reduced = ((tame - k * T(kC1)) - k * T(kC2)) - k * T(kC3);
+  }
+  T finish(const T& value) const { return xsimd::select(wild, T(NAN), value); }
+};
+
+/// sin and cos of a batch with one argument reduction (model/arm_dynamics.hpp's SinCos), lane by
+/// lane (LaneAngle).
 template <typename Arch>
 struct SinCos<xsimd::batch<double, Arch>> {
   using T = xsimd::batch<double, Arch>;
   static void eval(const T& x, T& s, T& c) {
-    const auto sc = xsimd::sincos(x);
-    s = sc.first;
-    c = sc.second;
+    const LaneAngle<Arch> a(x);
+    const auto sc = xsimd::sincos(a.reduced);
+    s = a.finish(sc.first);
+    c = a.finish(sc.second);
   }
 };
+
+/// sin of a batch, lane by lane (LaneAngle): the sinusoidal disturbances.
+template <typename Arch>
+xsimd::batch<double, Arch> lane_sin(const xsimd::batch<double, Arch>& x) {
+  const LaneAngle<Arch> a(x);
+  return a.finish(xsimd::sin(a.reduced));
+}
 
 /// tanh of a batch. Where |x| ≥ 22, tanh x rounds to ±1 (xsimd's 1 − 2/(1 + e^{2x}) gives
 /// exactly that, as does glibc's tanh), and at the joint speeds of a moving arm (|q̇| ≥ 0.022
 /// rad/s) that holds in every lane: the exponential is skipped then. A lane's value never
-/// depends on the others: the shortcut returns what the full evaluation would.
+/// depends on the others: the shortcut returns what the full evaluation would. A NaN lane (a
+/// blowing-up run) is evaluated as 0 and stays NaN: NaN would reach the float-to-integer
+/// conversion inside xsimd's exp, which is undefined for NaN.
 template <typename Arch>
 struct Tanh<xsimd::batch<double, Arch>> {
   using T = xsimd::batch<double, Arch>;
   static T eval(const T& x) {
     if (xsimd::all(xsimd::abs(x) >= T(22.0))) return xsimd::copysign(T(1.0), x);
-    return xsimd::tanh(x);
+    const auto nan = xsimd::isnan(x);
+    return xsimd::select(nan, x, xsimd::tanh(xsimd::select(nan, T(0.0), x)));
   }
 };
 
@@ -115,10 +156,10 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
         }
         case DisturbanceType::kSinusoid:
           // A ⊙ sin(2π f t + φ) (SPEC §5).
-          d1 += load(c.amplitude[0]) *
-                xsimd::sin(two_pi * load(c.frequency[0]) * t + load(c.phase[0]));
-          d2 += load(c.amplitude[1]) *
-                xsimd::sin(two_pi * load(c.frequency[1]) * t + load(c.phase[1]));
+          d1 +=
+              load(c.amplitude[0]) * lane_sin(two_pi * load(c.frequency[0]) * t + load(c.phase[0]));
+          d2 +=
+              load(c.amplitude[1]) * lane_sin(two_pi * load(c.frequency[1]) * t + load(c.phase[1]));
           break;
         case DisturbanceType::kImpulse: {
           const T begin = load(c.time);

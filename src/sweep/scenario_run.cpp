@@ -44,7 +44,7 @@ std::vector<Trajectory> simulate_twins(const Scenario& scenario, const Controlle
   const ClosedLoop twin_loop(twin_scenario(scenario), scenario.sweep.seed, 0);
   const std::size_t count = set.prototypes.size();
   std::vector<Trajectory> twins(count);
-  if (lanes > 1) {
+  if (lanes != 1) {
     // Controller c is lane c mod W of batch c / W, every lane on the same twin plant.
     const LaneKernelInfo kernel = lane_kernel(lanes);
     const auto width = static_cast<std::size_t>(kernel.width);

@@ -16,6 +16,7 @@
 #include "smcbench/sim/lane_loop.hpp"
 #include "smcbench/sweep/scenario_run.hpp"
 #include "smcbench/sweep/sweep_runner.hpp"
+#include "src/sim/lane_kernel.hpp"
 
 namespace smcbench {
 namespace {
@@ -120,8 +121,9 @@ TEST_P(Lanes, AgreeWithTheScalarPathOnEveryPerturbation) {
 
 TEST_P(Lanes, ALaneDoesNotDependOnItsBatch) {
   // Bit for bit, on both integrators: the adaptive one keeps a step size per lane, and the
-  // batch-wide shortcuts (tanh where every lane saturates, τ_dist kept across RK4 stages) give
-  // the values a lane would compute alone.
+  // batch-wide tanh shortcut (taken where every lane saturates) gives the values a lane would
+  // compute alone. (The RK4 τ_dist reuse is keyed on a time all lanes share: the agreement with
+  // the scalar path above is what checks it.)
   const LaneKernelInfo kernel = lane_kernel(GetParam());
   for (const Integrator integrator : {Integrator::kRk4, Integrator::kAdaptive}) {
     std::vector<Scenario> scenarios;
@@ -146,6 +148,33 @@ TEST_P(Lanes, ALaneDoesNotDependOnItsBatch) {
   }
 }
 
+// Bit for bit, the last lane alone and in a batch whose other lanes hold angles xsimd would
+// reduce by another method (beyond 20π: a 4 Hz sinusoid's phase reaches 250 rad) — the lane
+// kernel reduces every angle to [−π, π] lane by lane first.
+TEST_P(Lanes, ALaneDoesNotDependOnItsBatchMatesAngles) {
+  const LaneKernelInfo kernel = lane_kernel(GetParam());
+  std::vector<Scenario> scenarios;
+  for (int run = 0; run < kernel.width; ++run) {
+    Scenario s = everything(run);
+    s.disturbances.front().frequency = run + 1 == kernel.width ? Pair{0.3, 0.2} : Pair{4.0, 3.5};
+    scenarios.push_back(s);
+  }
+  Runs full = prepare(scenarios, 1), alone = prepare(scenarios, 1);
+  run_lanes(full, kernel, 0, scenarios.size());
+  const std::size_t last = scenarios.size() - 1;
+  run_lanes(alone, kernel, last, 1);
+  const Trajectory& a = full.trajectories[last];
+  const Trajectory& b = alone.trajectories[last];
+  ASSERT_EQ(a.size, b.size);
+  for (int k = 0; k < a.size; ++k) {
+    ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
+        << k;
+    ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].tau,
+              b.samples[static_cast<std::size_t>(k)].tau)
+        << k;
+  }
+}
+
 TEST_P(Lanes, DivergedLanesAreMaskedAndRecordedAsTheScalarPathDoes) {
   const LaneKernelInfo kernel = lane_kernel(GetParam());
   std::vector<Scenario> scenarios;
@@ -166,11 +195,21 @@ TEST_P(Lanes, DivergedLanesAreMaskedAndRecordedAsTheScalarPathDoes) {
   }
   EXPECT_EQ(scalar.trajectories[1].status, RunStatus::kDiverged);
   EXPECT_EQ(scalar.trajectories[0].status, RunStatus::kOk);
+  // The blow-up of lane 1 (angles far beyond 20π, then not finite) leaves lane 0 bit for bit as
+  // it is alone.
+  Runs alone = prepare(scenarios, 0);
+  run_lanes(alone, kernel, 0, 1);
+  ASSERT_EQ(alone.trajectories[0].size, lanes.trajectories[0].size);
+  for (int k = 0; k < alone.trajectories[0].size; ++k) {
+    ASSERT_EQ(alone.trajectories[0].samples[static_cast<std::size_t>(k)].q,
+              lanes.trajectories[0].samples[static_cast<std::size_t>(k)].q)
+        << k;
+  }
 }
 
 TEST_P(Lanes, TwinsSideBySideAgreeWithTwinsOneAtATime) {
   // The twins of a sweep's controllers (SPEC §6b) share a batch, one controller per lane; the
-  // nightly set has 7, so at W = 2 and 4 the last batch is partial.
+  // nightly set has 7, so the last batch is partial at every width.
   // A controller whose scalar twin moves by more than that when q1(0) moves by one ulp
   // (osmc_eq42, as in the sweep comparison below) is held to its status and length only.
   const Scenario s = shipped("nightly");
@@ -192,6 +231,49 @@ TEST_P(Lanes, TwinsSideBySideAgreeWithTwinsOneAtATime) {
     ++compared;
   }
   EXPECT_GE(compared, 6);
+}
+
+// xsimd chooses its argument reduction for a whole batch from its largest |x|: a batch-mate
+// beyond 20π or not finite switches every lane to another method, which rounds differently
+// (for a few angles in 10^4 near the axes). The kernel's sin and cos reduce each lane to
+// [−π, π] first, so a lane's values are its own whatever its batch-mate holds.
+TEST(LaneAngle, SinAndCosOfALaneDoNotDependOnItsBatchMate) {
+  using B = xsimd::batch<double, xsimd::sse2>;
+  const auto lane0 = [](double x, double mate, double& s, double& c, double& sin_only) {
+    alignas(16) const double in[2] = {x, mate};
+    B bs, bc;
+    SinCos<B>::eval(B::load_aligned(in), bs, bc);
+    alignas(16) double out[2];
+    bs.store_aligned(out);
+    s = out[0];
+    bc.store_aligned(out);
+    c = out[0];
+    lane_sin(B::load_aligned(in)).store_aligned(out);
+    sin_only = out[0];
+  };
+  int differ = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    // Angles of a moving arm, and ones just off the multiples of π/2 (tiny reduced arguments).
+    for (const double x : {-7.0 + 14.0 * i / 100000.0, (i % 40 - 20) * M_PI / 2 + 1e-11 * i}) {
+      double s, c, s1;
+      lane0(x, x, s, c, s1);
+      worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x)),
+                        std::fabs(s1 - std::sin(x))});
+      for (const double mate : {100.0, 1e7, double(NAN), double(INFINITY)}) {
+        double sm, cm, s1m;
+        lane0(x, mate, sm, cm, s1m);
+        differ += sm != s || cm != c || s1m != s1;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(worst, 1e-15);  // and still sin and cos to within a few ulps
+  // A wild lane (|x| > 1e6 or not finite: a blowing-up run) gives NaN, never a batch-mate's
+  // value.
+  double s, c, s1;
+  lane0(1e7, 0.5, s, c, s1);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c) && std::isnan(s1));
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryWidth, Lanes, ::testing::Values(2, 4, 8),

@@ -27,9 +27,9 @@ struct ControllerRun {
 std::vector<ControllerRun> run_scenario(const Scenario& scenario, std::uint64_t run);
 
 /// The twin run of every controller of `set` (designed for `scenario`): the twin scenario has no
-/// random draws, so one run serves every run of a sweep that does not change it. With
-/// `lanes` > 1 the controllers run side by side in SIMD lanes of at most that width (the lane
-/// path's precision, sim/lane_loop.hpp); with 1, one at a time on the scalar path.
+/// random draws, so one run serves every run of a sweep that does not change it. With `lanes`
+/// 1, one at a time on the scalar path; otherwise side by side in SIMD lanes of at most that
+/// width, 0 meaning the widest the processor runs (the lane path's precision, sim/lane_loop.hpp).
 std::vector<Trajectory> simulate_twins(const Scenario& scenario, const ControllerSet& set,
                                        int lanes = 1);
 
