@@ -172,11 +172,10 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
       }
     }
   };
-  // τ_a(t) + noise + τ_dist(t), in the order of the scalar path (plant.cpp).
-  const auto force = [&](const T& t, T& tau1, T& tau2) {
-    T a1, a2, d1, d2;
+  // τ_a(t) + noise + τ_dist, in the order of the scalar path (plant.cpp), for given τ_dist.
+  const auto torque = [&](const T& t, const T& d1, const T& d2, T& tau1, T& tau2) {
+    T a1, a2;
     actuator(t, a1, a2);
-    disturbance(t, d1, d2);
     tau1 = a1 + noise1 + d1;
     tau2 = a2 + noise2 + d2;
   };
@@ -199,10 +198,7 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
     double cached_time = NAN;
     T cached1(0.0), cached2(0.0);
     const auto cached_force = [&](const T& t, T& tau1, T& tau2) {
-      T a1, a2;
-      actuator(t, a1, a2);
-      tau1 = a1 + noise1 + cached1;
-      tau2 = a2 + noise2 + cached2;
+      torque(t, cached1, cached2, tau1, tau2);
     };
     for_each_rk4_step(t0, period, blk.substeps, blk.cells, blk.noisy,
                       [&](double t, double h, int m) {
@@ -219,6 +215,12 @@ void advance_lane_block(LaneBlock& blk, double t0, double period) {
                         y = rk4_step(f, t, y, h);
                       });
   } else {
+    // Per-lane stage times: τ_dist is evaluated at each.
+    const auto force = [&](const T& t, T& tau1, T& tau2) {
+      T d1, d2;
+      disturbance(t, d1, d2);
+      torque(t, d1, d2, tau1, tau2);
+    };
     AdaptiveTolerances tol;
     tol.rtol = blk.rtol;
     tol.atol = blk.atol;

@@ -79,6 +79,21 @@ void run_lanes(Runs& r, const LaneKernelInfo& kernel, std::size_t first, std::si
   LaneClosedLoop(loops, kernel).run(controllers, outputs);
 }
 
+// The last lane of `scenarios` run in the full batch and alone (its batch-mates then copies of
+// it), controller `controller` in every lane.
+struct LastLane {
+  Trajectory in_batch, alone;
+};
+
+LastLane last_lane_in_batch_and_alone(const std::vector<Scenario>& scenarios,
+                                      std::size_t controller, const LaneKernelInfo& kernel) {
+  Runs full = prepare(scenarios, controller), alone = prepare(scenarios, controller);
+  run_lanes(full, kernel, 0, scenarios.size());
+  const std::size_t last = scenarios.size() - 1;
+  run_lanes(alone, kernel, last, 1);
+  return {full.trajectories[last], alone.trajectories[last]};
+}
+
 // max over samples of |a − b| / (1 + |a|) over q, q̇ and τ.
 double relative_difference(const Trajectory& a, const Trajectory& b) {
   if (a.size != b.size || a.status != b.status) return INFINITY;
@@ -131,12 +146,9 @@ TEST_P(Lanes, ALaneDoesNotDependOnItsBatch) {
       scenarios.push_back(everything(run));
       scenarios.back().simulation.integrator = integrator;
     }
-    Runs full = prepare(scenarios, 0), alone = prepare(scenarios, 0);
-    run_lanes(full, kernel, 0, scenarios.size());
-    const std::size_t last = scenarios.size() - 1;
-    run_lanes(alone, kernel, last, 1);
-    const Trajectory& a = full.trajectories[last];
-    const Trajectory& b = alone.trajectories[last];
+    const LastLane lane = last_lane_in_batch_and_alone(scenarios, 0, kernel);
+    const Trajectory& a = lane.in_batch;
+    const Trajectory& b = lane.alone;
     ASSERT_EQ(a.size, b.size);
     for (int k = 0; k < a.size; ++k) {
       ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
@@ -159,12 +171,9 @@ TEST_P(Lanes, ALaneDoesNotDependOnItsBatchMatesAngles) {
     s.disturbances.front().frequency = run + 1 == kernel.width ? Pair{0.3, 0.2} : Pair{4.0, 3.5};
     scenarios.push_back(s);
   }
-  Runs full = prepare(scenarios, 1), alone = prepare(scenarios, 1);
-  run_lanes(full, kernel, 0, scenarios.size());
-  const std::size_t last = scenarios.size() - 1;
-  run_lanes(alone, kernel, last, 1);
-  const Trajectory& a = full.trajectories[last];
-  const Trajectory& b = alone.trajectories[last];
+  const LastLane lane = last_lane_in_batch_and_alone(scenarios, 1, kernel);
+  const Trajectory& a = lane.in_batch;
+  const Trajectory& b = lane.alone;
   ASSERT_EQ(a.size, b.size);
   for (int k = 0; k < a.size; ++k) {
     ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
