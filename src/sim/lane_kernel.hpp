@@ -45,22 +45,25 @@ struct LaneOps<xsimd::batch<double, Arch>> {
 template <typename Arch>
 struct LaneAngle {
   using T = xsimd::batch<double, Arch>;
-  T reduced;
   xsimd::batch_bool<double, Arch> wild;
-  explicit LaneAngle(const T& x) {
+  T reduced;
+  explicit LaneAngle(const T& x)
+      : wild(!(xsimd::abs(x) <= T(1e6))),  // true for NaN as well
+        reduced(reduce(xsimd::select(wild, T(0.0), x))) {}
+  T finish(const T& value) const { return xsimd::select(wild, T(NAN), value); }
+
+ private:
+  static T reduce(const T& tame) {
     constexpr double kC1 = 6.2831853069365025;      // 2π to 32 bits
     constexpr double kC2 = 2.4308402025215864e-10;  // the next 32 bits
     constexpr double kC3 = 8.089064995183803e-21;   // the rest
     constexpr double kInverse = 0.15915494309189535;
-    wild = !(xsimd::abs(x) <= T(1e6));  // true for NaN as well
-    const T tame = xsimd::select(wild, T(0.0), x);
     // The nearest integer by the 1.5 · 2^52 shift (exact in round-to-nearest for |k| < 2^51;
     // xsimd::nearbyint's AVX-512 intrinsic trips GCC 12's -Wuninitialized in its own header).
     const T shift(6755399441055744.0);
     const T k = (tame * T(kInverse) + shift) - shift;
-    reduced = ((tame - k * T(kC1)) - k * T(kC2)) - k * T(kC3);
+    return ((tame - k * T(kC1)) - k * T(kC2)) - k * T(kC3);
   }
-  T finish(const T& value) const { return xsimd::select(wild, T(NAN), value); }
 };
 
 /// sin and cos of a batch with one argument reduction (model/arm_dynamics.hpp's SinCos), lane by
