@@ -131,9 +131,11 @@ set(SMCBENCH_SOURCES
   src/analysis/constrained_minimisation.cpp
   src/analysis/design_problem.cpp
   src/analysis/failure_estimate.cpp
+  src/analysis/linearised_run.cpp
   src/analysis/falsification.cpp
   src/analysis/margins.cpp
   src/analysis/parameter_space.cpp
+  src/analysis/period_map.cpp
   src/analysis/pareto_front.cpp
   src/analysis/tuning.cpp
   src/analysis/scenario_falsification.cpp

@@ -2,8 +2,9 @@
 """The figure of one `smcbench margins` output directory (SPEC §12).
 
 Writes DIR/margins.png: for every analysed coordinate, its range as a bar, the nominal value,
-and each controller's lower and upper boundaries, simulated (filled marker) and predicted by
-the linearisation (open marker). The section module of the report draws the same figure.
+and each controller's lower and upper boundaries: simulated (filled marker), predicted by the
+final-equilibrium linearisation (open marker) and by the loop linearised along the nominal run
+(cross). The section module of the report draws the same figure.
 """
 import json
 import os
@@ -39,13 +40,17 @@ def margins_figure(margins, path):
             ax.plot([m["nominal"]], [y], marker="|", markersize=16, color="black")
             for side in ("lower", "upper"):
                 sim, pred = m[side]["simulated"], m[side]["predicted"]
+                lin = m[side].get("linearised")
                 if sim is not None:
                     ax.plot([sim], [y], marker="o", color=color, linestyle="none",
                             label="simulated" if side == "lower" else None)
                 if pred is not None:
                     ax.plot([pred], [y], marker="D", markerfacecolor="none", markersize=9,
                             color=color, linestyle="none",
-                            label="predicted (linearised)" if side == "lower" else None)
+                            label="predicted (final equilibrium)" if side == "lower" else None)
+                if lin is not None:
+                    ax.plot([lin], [y], marker="x", markersize=9, color=color, linestyle="none",
+                            label="linearised along the run" if side == "lower" else None)
             # The ok interval along the bar (simulated boundaries, else the range's ends).
             a = m["lower"]["simulated"] if m["lower"]["simulated"] is not None else lo
             b = m["upper"]["simulated"] if m["upper"]["simulated"] is not None else hi
@@ -60,9 +65,11 @@ def margins_figure(margins, path):
     from matplotlib.lines import Line2D
     handles = [Line2D([], [], marker="o", color="#444444", linestyle="none", label="simulated"),
                Line2D([], [], marker="D", markerfacecolor="none", markersize=9, color="#444444",
-                      linestyle="none", label="predicted (linearised)")]
+                      linestyle="none", label="predicted (final equilibrium)"),
+               Line2D([], [], marker="x", markersize=9, color="#444444", linestyle="none",
+                      label="linearised along the run")]
     axes[0, 0].legend(handles=handles, loc="upper left", fontsize=8, bbox_to_anchor=(0.0, 1.45),
-                      ncol=2)
+                      ncol=3)
     fig.suptitle(f"Margins: {margins['scenario'].get('name', '')} (bar: range, |: nominal, "
                  "line: ok interval)", fontsize=9)
     style.save_atomically(fig, path)

@@ -179,8 +179,10 @@ def heatmap_section(page, sc, figs):
                "V = violated, D = diverged, F = not designable.")
     if margins:
         caption += (" Lines: the boundaries `smcbench margins` finds along each axis with the "
-                    "other parameter nominal — dashed, where the spectral radius of the "
-                    "linearised loop crosses 1; dotted, by bisection on the nonlinear loop.")
+                    "other parameter nominal — dashed, where the spectral radius of the loop "
+                    "linearised at its final equilibrium crosses 1; dash-dot, where the run "
+                    "predicted by the loop linearised along the nominal run stops being ok; "
+                    "dotted, by bisection on the nonlinear loop.")
     page.images([path], caption)
 
 

@@ -248,8 +248,8 @@ def _cell_position(value, values):
 
 def _margin_lines(ax, margins, controller, axes_meta):
     """The `smcbench margins` boundaries of `controller` along each heat-map axis (the other
-    parameters nominal): predicted by the linearisation (dashed), simulated (dotted). Returns
-    whether any was drawn."""
+    parameters nominal): predicted at the final equilibrium (dashed), linearised along the
+    nominal run (dash-dot), simulated (dotted). Returns whether any was drawn."""
     found = (margins or {}).get("controllers", {}).get(controller, {})
     drawn = False
     for axis, meta in zip("xy", axes_meta):
@@ -257,8 +257,8 @@ def _margin_lines(ax, margins, controller, axes_meta):
         if not m:
             continue
         for side in ("lower", "upper"):
-            for kind, linestyle in (("predicted", "--"), ("simulated", ":")):
-                pos = _cell_position(m[side][kind], meta["values"])
+            for kind, linestyle in (("predicted", "--"), ("linearised", "-."), ("simulated", ":")):
+                pos = _cell_position(m[side].get(kind), meta["values"])
                 if pos is None:
                     continue
                 line = ax.axvline if axis == "x" else ax.axhline
@@ -327,10 +327,12 @@ def heatmap_figure(grid, tables, controllers, path, margins=None):
         any_margin = _margin_lines(ax, margins, c, (a, b)) or any_margin
     if any_margin:
         fig.legend(handles=[Line2D([], [], color="k", linestyle="--",
-                                   label="predicted boundary (linearised loop)"),
+                                   label="predicted (final equilibrium)"),
+                            Line2D([], [], color="k", linestyle="-.",
+                                   label="linearised along the run"),
                             Line2D([], [], color="k", linestyle=":",
-                                   label="simulated boundary (bisection)")],
-                   loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=2, fontsize=8)
+                                   label="simulated (bisection)")],
+                   loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=3, fontsize=8)
     if image is not None:
         w, h = fig.get_size_inches()
         x0 = fig._smcbench_legend_anchor[0]

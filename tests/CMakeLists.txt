@@ -62,6 +62,7 @@ smcbench_test(analysis_test OWN_FLAGS analysis/rare_event_test.cpp analysis/subs
 target_link_libraries(analysis_test PRIVATE NLopt::nlopt_cxx)  # box_search_test calls NLopt
 # The analyses on the real loop (SPEC §12): margins and its linearisation, falsify's wiring.
 smcbench_test(margins_test analysis/margins_test.cpp analysis/loop_state_test.cpp
+              analysis/linearised_run_test.cpp
               analysis/scenario_falsification_test.cpp)
 
 # OpenTURNS' SubsetSampling is the independent rare-event reference (libopenturns-dev); without

@@ -10,6 +10,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
+#include "smcbench/analysis/linearised_run.hpp"
+#include "smcbench/analysis/period_map.hpp"
 #include "smcbench/control/controller_set.hpp"
 #include "smcbench/control/controller_state.hpp"
 #include "smcbench/io/errors.hpp"
@@ -22,102 +24,12 @@ namespace smcbench {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kPeriodStates = 8;  // y (4), τc(k−1) (2), τ_a(t_k) (2)
 
-// The one-period map of margins.hpp: the loop's state z ↦ F(z) at the held step N.
-class PeriodMap {
- public:
-  PeriodMap(const Scenario& scenario, const Controller& prototype)
-      : loop_(without_disturbances(scenario), scenario.sweep.seed, 0),
-        controller_(prototype.clone()),
-        last_(scenario.steps()) {
-    // Step 0 from the scenario's initial state sets the controller's constants (D x(0)).
-    PeriodState s;
-    s.y << scenario.initial.q[0], scenario.initial.q[1], scenario.initial.dq[0],
-        scenario.initial.dq[1];
-    loop_.period(*controller_, 0, s, true);
-    base_ = save_controller_state(*controller_);
-    for (std::size_t i = 0; i < base_.dynamic.size(); ++i) {
-      if (base_.dynamic[i]) dynamic_.push_back(i);
-    }
-  }
-
-  int size() const { return kPeriodStates + static_cast<int>(dynamic_.size()); }
-  int evaluations() const { return evaluations_; }
-
-  std::vector<std::string> names() const {
-    std::vector<std::string> n{"q1", "q2", "dq1", "dq2", "tau_c1", "tau_c2", "tau_a1", "tau_a2"};
-    for (std::size_t i : dynamic_) n.push_back(base_.names[i]);
-    return n;
-  }
-
-  // The arm at rest on qd(N), the actuator at τd(N), the controller's dynamic state zero.
-  Eigen::VectorXd guess() const {
-    const ErrorModelStep& step = controller_->error_model().steps[static_cast<std::size_t>(last_)];
-    Eigen::VectorXd z = Eigen::VectorXd::Zero(size());
-    z.head<2>() = step.qd;
-    z.segment<2>(4) = step.tau_d;
-    z.segment<2>(6) = step.tau_d;
-    return z;
-  }
-
-  // F(z); NaN when the controller's output is not finite. `adopt`: keep the discrete and
-  // transient entries F leaves (the limiter's flag at the equilibrium) for later evaluations.
-  Eigen::VectorXd operator()(const Eigen::VectorXd& z, bool adopt = false) {
-    ++evaluations_;
-    std::vector<double> c = base_.values;
-    for (std::size_t j = 0; j < dynamic_.size(); ++j) c[dynamic_[j]] = z[kPeriodStates + j];
-    restore_controller_state(*controller_, c);
-    PeriodState s;
-    s.y = z.head<4>();
-    s.command = z.segment<2>(4);
-    s.lag = z.segment<2>(6);
-    Eigen::VectorXd out(z.size());
-    if (!loop_.period(*controller_, last_, s, false)) {
-      out.setConstant(kNaN);
-      return out;
-    }
-    const ControllerState after = save_controller_state(*controller_);
-    out.head<4>() = s.y;
-    out.segment<2>(4) = s.command;
-    out.segment<2>(6) = s.lag;
-    for (std::size_t j = 0; j < dynamic_.size(); ++j)
-      out[kPeriodStates + j] = after.values[dynamic_[j]];
-    if (adopt) {
-      for (std::size_t i = 0; i < base_.values.size(); ++i) {
-        if (!base_.dynamic[i]) base_.values[i] = after.values[i];
-      }
-    }
-    return out;
-  }
-
-  // ∂F/∂z by central differences, step 1e-6 · max(1, |z_i|).
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& z) {
-    Eigen::MatrixXd J(z.size(), z.size());
-    for (Eigen::Index i = 0; i < z.size(); ++i) {
-      const double h = 1e-6 * std::max(1.0, std::fabs(z[i]));
-      Eigen::VectorXd plus = z, minus = z;
-      plus[i] += h;
-      minus[i] -= h;
-      J.col(i) = ((*this)(plus) - (*this)(minus)) / (2.0 * h);
-    }
-    return J;
-  }
-
- private:
-  static Scenario without_disturbances(Scenario s) {
-    s.disturbances.clear();
-    s.sensor_noise = SensorNoiseConfig{};
-    return s;
-  }
-
-  ClosedLoop loop_;
-  std::unique_ptr<Controller> controller_;
-  int last_;
-  ControllerState base_;
-  std::vector<std::size_t> dynamic_;
-  int evaluations_ = 0;
-};
+Scenario without_disturbances(Scenario s) {
+  s.disturbances.clear();
+  s.sensor_noise = SensorNoiseConfig{};
+  return s;
+}
 
 double spectral_radius(const Eigen::MatrixXd& J) {
   if (!J.allFinite()) return kNaN;
@@ -129,10 +41,27 @@ double spectral_radius(const Eigen::MatrixXd& J) {
 }  // namespace
 
 Linearisation linearise_final_equilibrium(const Scenario& scenario, const Controller& prototype) {
-  PeriodMap F(scenario, prototype);
+  // The map of step N (the reference held at its last sample) from the controller's state
+  // after step 0 from the scenario's initial state, which sets its constants (D x(0)).
+  PeriodMap F(without_disturbances(scenario), prototype, PerturbedEntries::kDynamic);
+  {
+    const auto c = prototype.clone();
+    c->reset();
+    PeriodState s;
+    s.y << scenario.initial.q[0], scenario.initial.q[1], scenario.initial.dq[0],
+        scenario.initial.dq[1];
+    F.loop().period(*c, 0, s, true);
+    F.hold(scenario.steps(), save_controller_state(*c));
+  }
   Linearisation L;
   L.states = F.names();
-  Eigen::VectorXd z = F.guess();
+  // The guess: the arm at rest on qd(N), the actuator at τd(N), the controller's state zero.
+  const ErrorModelStep& last =
+      F.controller().error_model().steps[static_cast<std::size_t>(scenario.steps())];
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(F.size());
+  z.head<2>() = last.qd;
+  z.segment<2>(4) = last.tau_d;
+  z.segment<2>(6) = last.tau_d;
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(F.size(), F.size());
   // Newton's method on F(z) − z = 0 (margins.hpp).
   for (int iteration = 0; iteration < 30; ++iteration) {
@@ -237,10 +166,36 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
     return linearise_final_equilibrium(s, *prototype).spectral_radius;
   };
 
-  // Tasks: per (controller, coordinate) its nominal point, then four boundary searches.
+  // The linearised verdict at x: the run predicted along each controller's nominal run, judged.
+  std::vector<std::unique_ptr<const LinearisedRun>> along(controllers.size());
+  const auto linearised_status = [&](std::size_t c, const std::vector<double>& x) {
+    const Scenario s = space.apply(x);
+    std::shared_ptr<const ControllerSet> set = nominal_set;
+    if (set == nullptr) {
+      set = std::make_shared<const ControllerSet>(design_controllers(s, DesignFailures::kRecord));
+    }
+    const Controller* prototype = set->prototypes[index[c]].get();
+    if (prototype == nullptr) return RunStatus::kFailed;
+    Trajectory predicted;
+    along[c]->predict(s, *prototype, predicted);
+    return evaluators[c]->judge(s, *prototype, predicted).status;
+  };
+  {
+    const std::shared_ptr<const ControllerSet> set =
+        nominal_set ? nominal_set
+                    : std::make_shared<const ControllerSet>(
+                          design_controllers(nominal_scenario, DesignFailures::kRecord));
+    for (std::size_t c = 0; c < controllers.size(); ++c) {
+      const Controller* prototype = set->prototypes[index[c]].get();
+      if (prototype != nullptr)
+        along[c] = std::make_unique<const LinearisedRun>(nominal_scenario, *prototype);
+    }
+  }
+
+  // Tasks: per (controller, coordinate) its nominal point, then six boundary searches.
   struct Task {
     std::size_t controller, slot;
-    int kind;  // 0 nominal, 1 simulated lower, 2 simulated upper, 3 predicted lower, 4 upper
+    int kind;  // 0 nominal; lower, upper: 1, 2 simulated, 3, 4 predicted, 5, 6 linearised
   };
   std::vector<ControllerMargins> out(controllers.size());
   std::vector<Task> tasks;
@@ -267,13 +222,19 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
         const int k = coordinates[task.slot];
         const double width = options.tol * (m.upper_end - m.lower_end);
         const PointEvaluator& e = *evaluators[task.controller];
-        int sims = 0, lins = 0;
+        int sims = 0, lins = 0, runs = 0;
         switch (task.kind) {
           case 0: {
             const PointOutcome o = e.evaluate(point(k, m.nominal));
             m.nominal_status = o.status;
             m.nominal_robustness = o.robustness;
             m.nominal_spectral_radius = radius(task.controller, point(k, m.nominal));
+            if (along[task.controller] && along[task.controller]->defined()) {
+              m.nominal_linearised_status = linearised_status(task.controller, point(k, m.nominal));
+              runs = 1;
+            } else {
+              m.nominal_linearised_status = RunStatus::kDiverged;
+            }
             sims = lins = 1;
             break;
           }
@@ -287,6 +248,19 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
             if (end == m.nominal) break;
             (task.kind == 1 ? m.lower : m.upper).simulated =
                 find_boundary(bad, m.nominal, end, options.scan, width, &sims);
+            break;
+          }
+          case 5:
+          case 6: {
+            if (!(m.nominal_spectral_radius < 1.0) || m.nominal_linearised_status != RunStatus::kOk)
+              break;
+            const auto bad = [&](double v) {
+              return linearised_status(task.controller, point(k, v)) != RunStatus::kOk;
+            };
+            const double end = task.kind == 5 ? m.lower_end : m.upper_end;
+            if (end == m.nominal) break;
+            (task.kind == 5 ? m.lower : m.upper).linearised =
+                find_boundary(bad, m.nominal, end, options.scan, width, &runs);
             break;
           }
           default: {
@@ -305,6 +279,8 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
         m.simulations += sims;
 #pragma omp atomic
         m.linearisations += lins;
+#pragma omp atomic
+        m.linearised_runs += runs;
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -316,13 +292,13 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
   run_tasks(tasks);  // the nominal points first: the searches start from their verdicts
   std::vector<Task> searches;
   for (const Task& t : tasks) {
-    for (int kind = 1; kind <= 4; ++kind) searches.push_back({t.controller, t.slot, kind});
+    for (int kind = 1; kind <= 6; ++kind) searches.push_back({t.controller, t.slot, kind});
   }
   // In (controller, coordinate) order, so that progress can be reported per pair.
   const int total = static_cast<int>(tasks.size());
   for (int done = 0; done < total; ++done) {
-    const auto first = searches.begin() + 4 * static_cast<std::ptrdiff_t>(done);
-    run_tasks(std::vector<Task>(first, first + 4));
+    const auto first = searches.begin() + 6 * static_cast<std::ptrdiff_t>(done);
+    run_tasks(std::vector<Task>(first, first + 6));
     if (progress) progress(done + 1, total);
   }
   return out;
@@ -332,6 +308,11 @@ nlohmann::ordered_json margins_json(const Scenario& scenario, const MarginOption
                                     const std::vector<ControllerMargins>& margins) {
   const auto value = [](const std::optional<double>& b) {
     return b ? nlohmann::ordered_json(*b) : nlohmann::ordered_json(nullptr);
+  };
+  const auto boundary = [&](const MarginBoundary& b) {
+    return nlohmann::ordered_json{{"simulated", value(b.simulated)},
+                                  {"predicted", value(b.predicted)},
+                                  {"linearised", value(b.linearised)}};
   };
   const auto number = [](double v) {
     return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -344,18 +325,17 @@ nlohmann::ordered_json margins_json(const Scenario& scenario, const MarginOption
   for (const ControllerMargins& c : margins) {
     nlohmann::ordered_json cj = nlohmann::ordered_json::object();
     for (const CoordinateMargin& m : c.coordinates) {
-      cj[m.column] = {
-          {"nominal", m.nominal},
-          {"range", {m.lower_end, m.upper_end}},
-          {"lower",
-           {{"simulated", value(m.lower.simulated)}, {"predicted", value(m.lower.predicted)}}},
-          {"upper",
-           {{"simulated", value(m.upper.simulated)}, {"predicted", value(m.upper.predicted)}}},
-          {"nominal_status", run_status_name(m.nominal_status)},
-          {"nominal_robustness", number(m.nominal_robustness)},
-          {"nominal_spectral_radius", number(m.nominal_spectral_radius)},
-          {"simulations", m.simulations},
-          {"linearisations", m.linearisations}};
+      cj[m.column] = {{"nominal", m.nominal},
+                      {"range", {m.lower_end, m.upper_end}},
+                      {"lower", boundary(m.lower)},
+                      {"upper", boundary(m.upper)},
+                      {"nominal_status", run_status_name(m.nominal_status)},
+                      {"nominal_robustness", number(m.nominal_robustness)},
+                      {"nominal_spectral_radius", number(m.nominal_spectral_radius)},
+                      {"nominal_linearised_status", run_status_name(m.nominal_linearised_status)},
+                      {"simulations", m.simulations},
+                      {"linearisations", m.linearisations},
+                      {"linearised_runs", m.linearised_runs}};
     }
     j["controllers"][c.controller] = cj;
   }

@@ -163,15 +163,22 @@ PointOutcome PointEvaluator::evaluate(const std::vector<double>& x, Trajectory& 
     return out;
   }
   auto controller = prototype->clone();
+  const ClosedLoop loop(s, s.sweep.seed, 0);
+  loop.run(*controller, trajectory);
+  return judge(s, *prototype, trajectory);
+}
+
+PointOutcome PointEvaluator::judge(const Scenario& s, const Controller& prototype,
+                                   const Trajectory& trajectory) const {
   Trajectory twin_storage;
   const Trajectory* twin = nominal_twin_.get();
   if (twin == nullptr) {
+    auto controller = prototype.clone();
     const ClosedLoop twin_loop(twin_scenario(s), s.sweep.seed, 0);
     twin_loop.run(*controller, twin_storage);
     twin = &twin_storage;
   }
-  const ClosedLoop loop(s, s.sweep.seed, 0);
-  loop.run(*controller, trajectory);
+  PointOutcome out;
   out.metrics = compute_metrics(trajectory, s.simulation, twin);
   const RunVerdict verdict = judge_run(s.requirements, out.metrics, trajectory.status);
   out.status = verdict.status;

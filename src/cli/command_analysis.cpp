@@ -83,10 +83,13 @@ int margins(MarginsCommand o) {
       const auto show = [](const std::optional<double>& b) {
         return b ? format_number(*b) : std::string("none");
       };
-      std::fprintf(stderr, "  %-12s %-16s nominal %g: lower sim %s pred %s, upper sim %s pred %s\n",
+      std::fprintf(stderr,
+                   "  %-12s %-16s nominal %g: lower sim %s pred %s lin %s, upper sim %s pred %s "
+                   "lin %s\n",
                    c.controller.c_str(), m.column.c_str(), m.nominal,
                    show(m.lower.simulated).c_str(), show(m.lower.predicted).c_str(),
-                   show(m.upper.simulated).c_str(), show(m.upper.predicted).c_str());
+                   show(m.lower.linearised).c_str(), show(m.upper.simulated).c_str(),
+                   show(m.upper.predicted).c_str(), show(m.upper.linearised).c_str());
     }
   }
   std::fprintf(stderr, "margins: %s -> %s/margins.json (%.1f s)\n", scenario.name.c_str(),
@@ -169,7 +172,8 @@ int falsify(const FalsifyCommand& o) {
 CommandRunner add_margins_command(CLI::App& app) {
   auto o = std::make_shared<MarginsCommand>();
   auto* c = app.add_subcommand(
-      "margins", "stability boundaries along each swept parameter: simulated and predicted");
+      "margins",
+      "stability boundaries along each swept parameter: simulated, predicted and linearised");
   c->add_option("scenario", o->scenario, "scenario YAML file")->required();
   c->add_option("--out", o->out, "output directory")->required();
   c->add_option("--parameters", o->parameters,

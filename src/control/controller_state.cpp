@@ -13,12 +13,14 @@ class Saver final : public StateVisitor {
       s_.values.push_back(values[i]);
       s_.names.push_back(size == 1 ? std::string(name) : name + ("." + std::to_string(i)));
       s_.dynamic.push_back(role == StateRole::kDynamic);
+      s_.constant.push_back(role == StateRole::kConstant);
     }
   }
   void flag(const char* name, bool& value) override {
     s_.values.push_back(value ? 1.0 : 0.0);
     s_.names.emplace_back(name);
     s_.dynamic.push_back(false);
+    s_.constant.push_back(false);
   }
 
  private:

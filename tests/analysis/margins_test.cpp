@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
+#include "smcbench/analysis/linearised_run.hpp"
 #include "smcbench/analysis/margins.hpp"
 #include "smcbench/control/controller_set.hpp"
 #include "smcbench/io/errors.hpp"
@@ -82,13 +84,23 @@ TEST(Margins, BoundariesOfTheDecoupledArmAreTheClosedForm) {
   // same lower boundary; within 5 % of the nominal value, the Done-when's measure.
   ASSERT_TRUE(c.lower.simulated);
   EXPECT_NEAR(*c.lower.simulated, kLower, 0.05 * 5.0);
+  // This loop is linear in its state: the run linearised along the nominal run is the run, so
+  // its boundary is the simulated one, to the bisection's width on each side.
+  const double width = o.tol * (c.upper_end - c.lower_end);
+  ASSERT_TRUE(c.lower.linearised);
+  EXPECT_NEAR(*c.lower.linearised, *c.lower.simulated, 2.0 * width);
+  EXPECT_EQ(c.upper.linearised.has_value(), c.upper.simulated.has_value());
+  if (c.upper.linearised && c.upper.simulated) {
+    EXPECT_NEAR(*c.upper.linearised, *c.upper.simulated, 2.0 * width);
+  }
   EXPECT_EQ(c.nominal_status, RunStatus::kOk);
+  EXPECT_EQ(c.nominal_linearised_status, RunStatus::kOk);
   EXPECT_NEAR(c.nominal_spectral_radius, closed_form_radius(1.0), 1e-6);
 }
 
-// Brute force: the status and the spectral radius on a fine grid of plant.J1 below the nominal
-// value agree with the bisection's boundaries (every grid point between the boundary and the
-// nominal value is ok, the grid point just beyond it is not).
+// Brute force: the status, the spectral radius and the linearised run's status on a fine grid of
+// plant.J1 below the nominal value agree with the bisection's boundaries (every grid point between
+// the boundary and the nominal value is ok, the grid point just beyond it is not).
 TEST(Margins, BoundaryAgreesWithBruteForceOnAFineGrid) {
   const Scenario s =
       load_scenario_file(std::string(SMCBENCH_SOURCE_DIR) + "/scenarios/inertia_sweep.yaml");
@@ -98,10 +110,12 @@ TEST(Margins, BoundaryAgreesWithBruteForceOnAFineGrid) {
   o.threads = 2;
   const auto m = compute_margins(space, {"csmc"}, o);
   const CoordinateMargin& c = m[0].coordinates.at(0);
-  ASSERT_TRUE(c.lower.simulated && c.lower.predicted);
+  ASSERT_TRUE(c.lower.simulated && c.lower.predicted && c.lower.linearised);
   const double width = o.tol * (c.upper_end - c.lower_end);
   const PointEvaluator e(space, "csmc");
   const Scenario nominal = space.apply(space.nominal());
+  const ControllerSet set = design_controllers(nominal);
+  const LinearisedRun along(nominal, *set.prototypes[0]);
   const int n = 120;
   for (int i = 0; i <= n; ++i) {
     const double J1 = c.lower_end + (c.nominal - c.lower_end) * i / n;
@@ -121,15 +135,26 @@ TEST(Margins, BoundaryAgreesWithBruteForceOnAFineGrid) {
     if (J1 < *c.lower.predicted - width) {
       EXPECT_GE(radius, 1.0) << "J1 = " << J1;
     }
+    Trajectory predicted;
+    const Scenario at = space.apply(x);
+    along.predict(at, *set.prototypes[0], predicted);
+    const bool linearised_ok = e.judge(at, *set.prototypes[0], predicted).status == RunStatus::kOk;
+    if (J1 > *c.lower.linearised + width) {
+      EXPECT_TRUE(linearised_ok) << "J1 = " << J1;
+    }
+    if (J1 < *c.lower.linearised - width && J1 > *c.lower.linearised - 0.1) {
+      EXPECT_FALSE(linearised_ok) << "J1 = " << J1;
+    }
   }
 }
 
 // Issue 14's Done-when on inertia_sweep: predicted and simulated lower boundaries of plant.J1
 // within 5 % of the nominal value, and the predicted boundaries (a box: every coordinate between
 // its predicted lower and upper boundary) classifying at least 95 % of the sweep's outcomes (ok
-// or not). Measured here: CSMC meets both (3.911 against 3.943, 399/400); OSMC does not (3.722
-// against 2.980, 374/400), because OSMC fails in the transient, not at the final equilibrium:
-// the next test shows its prediction right where the reference is held. The README has the table.
+// or not). The linearised boundaries (the loop linearised along the nominal run) meet both for
+// CSMC and OSMC. The final-equilibrium ones meet them for CSMC only: OSMC fails in its
+// transient, before its final equilibrium loses stability (the next test shows that prediction
+// right where the reference is held). The README has the table.
 TEST(Margins, InertiaSweepDoneWhen) {
   const Scenario s =
       load_scenario_file(std::string(SMCBENCH_SOURCE_DIR) + "/scenarios/inertia_sweep.yaml");
@@ -138,31 +163,42 @@ TEST(Margins, InertiaSweepDoneWhen) {
   o.threads = 2;
   const auto margins = compute_margins(space, {"csmc", "osmc"}, o);
   const ParameterSampler sampler(s);
+  const auto inside = [](const ControllerMargins& cm, const std::vector<double>& x,
+                         std::optional<double> MarginBoundary::*which) {
+    for (std::size_t k = 0; k < cm.coordinates.size(); ++k) {
+      const CoordinateMargin& c = cm.coordinates[k];
+      if ((c.lower.*which) && x[k] <= *(c.lower.*which)) return false;
+      if ((c.upper.*which) && x[k] >= *(c.upper.*which)) return false;
+    }
+    return true;
+  };
   for (const ControllerMargins& cm : margins) {
     const CoordinateMargin& j1 = cm.coordinates.at(0);
     ASSERT_EQ(j1.column, "plant.J1");
-    ASSERT_TRUE(j1.lower.simulated && j1.lower.predicted) << cm.controller;
+    ASSERT_TRUE(j1.lower.simulated && j1.lower.predicted && j1.lower.linearised) << cm.controller;
     const PointEvaluator e(space, cm.controller);
-    int agree = 0;
+    int predicted = 0, linearised = 0;
     for (std::int64_t run = 0; run < sampler.runs(); ++run) {
       const std::vector<double> x = sampler.sample(run);
-      bool predicted_ok = true;
-      for (std::size_t k = 0; k < cm.coordinates.size(); ++k) {
-        const CoordinateMargin& c = cm.coordinates[k];
-        if (c.lower.predicted && x[k] <= *c.lower.predicted) predicted_ok = false;
-        if (c.upper.predicted && x[k] >= *c.upper.predicted) predicted_ok = false;
-      }
       const bool ok = e.evaluate(x).status == RunStatus::kOk;
-      agree += ok == predicted_ok;
+      predicted += ok == inside(cm, x, &MarginBoundary::predicted);
+      linearised += ok == inside(cm, x, &MarginBoundary::linearised);
     }
-    const double share = static_cast<double>(agree) / static_cast<double>(sampler.runs());
-    RecordProperty(cm.controller + "_classified", std::to_string(share));
-    std::printf("%s: plant.J1 lower simulated %.4f predicted %.4f; classified %d/%lld\n",
-                cm.controller.c_str(), *j1.lower.simulated, *j1.lower.predicted, agree,
-                static_cast<long long>(sampler.runs()));
+    const auto runs = static_cast<double>(sampler.runs());
+    RecordProperty(cm.controller + "_classified_predicted", std::to_string(predicted / runs));
+    RecordProperty(cm.controller + "_classified_linearised", std::to_string(linearised / runs));
+    std::printf(
+        "%s: plant.J1 lower simulated %.4f predicted %.4f linearised %.4f; classified %d/%lld "
+        "(predicted), %d/%lld (linearised)\n",
+        cm.controller.c_str(), *j1.lower.simulated, *j1.lower.predicted, *j1.lower.linearised,
+        predicted, static_cast<long long>(sampler.runs()), linearised,
+        static_cast<long long>(sampler.runs()));
+    EXPECT_LE(std::fabs(*j1.lower.simulated - *j1.lower.linearised), 0.05 * j1.nominal)
+        << cm.controller;
+    EXPECT_GE(linearised / runs, 0.95) << cm.controller;
     if (cm.controller == "csmc") {
       EXPECT_LE(std::fabs(*j1.lower.simulated - *j1.lower.predicted), 0.05 * j1.nominal);
-      EXPECT_GE(share, 0.95);
+      EXPECT_GE(predicted / runs, 0.95);
     }
   }
 }

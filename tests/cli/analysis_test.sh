@@ -80,6 +80,7 @@ assert m["format"] == "smcbench-margins-1" and m["scenario"]["name"] == "inertia
 e = m["controllers"]["csmc"]["plant.J1"]
 assert set(["nominal", "range", "lower", "upper"]) <= set(e), e
 assert e["lower"]["simulated"] is not None and e["lower"]["predicted"] is not None, e
+assert e["lower"]["linearised"] is not None and e["nominal_linearised_status"] == "ok", e
 PY
 
 echo "$n replays checked, $failures failures"

@@ -2,12 +2,16 @@
 //
 // For a controller and a coordinate p of the parameter space (the others at their nominal
 // values), the boundary nearest the nominal value, below and above, where the run stops being
-// `ok`, two ways:
+// `ok`, three ways:
 //  - simulated: the status of the full nonlinear run (PointEvaluator: the draws of run 0, as
 //    `simulate`) — failed, diverged or violated is "not ok";
 //  - predicted: the spectral radius of the closed loop linearised at its final equilibrium
-//    (linearise_final_equilibrium) — ≥ 1, no equilibrium, or a failed design is "not ok".
-// Both are found alike (find_boundary): a coarse scan of `scan` equally spaced points from the
+//    (linearise_final_equilibrium) — ≥ 1, no equilibrium, or a failed design is "not ok";
+//  - linearised (an extension of SPEC §12): the status of the run that the loop linearised along
+//    the nominal run predicts (linearised_run.hpp), judged as a run is (PointEvaluator::judge) —
+//    its transient as well as its end. Searched only where the nominal loop has a final
+//    equilibrium (a law with a term discontinuous at σ = 0 has no derivative there either).
+// All three are found alike (find_boundary): a coarse scan of `scan` equally spaced points from the
 // nominal value to the end of the range brackets the first change, then bisection narrows the
 // bracket to tol × (range width); the boundary is the bracket's midpoint. A boundary narrower
 // than the scan's spacing (an island of failure between two scan points) can be missed.
@@ -15,10 +19,10 @@
 // The linearisation (SPEC §12: "plant, controller and every controller state"). The loop's
 // state at t_k is z = [y (the arm's q, q̇); τc(k−1); τ_a(t_k); the controller's dynamic state
 // (Controller::visit_state: the delayed estimate's D Gd x(k−1) and u(k−1), OSMC's h(k) …)], and
-// the one-period map z(k+1) = F(z(k)) is ClosedLoop::period — the simulation's own code — with
-// the disturbances and the sensor noise removed and the reference *held at its last sample*:
-// every period uses step N's schedule (qd(N), q̇d(N), τd(N), Gd(N), Hd(N), E(N), …). For the
-// reference of inertia_sweep (seed_exponential, T = 10 s) qd(N) is within 6e-5 rad of its limit
+// the one-period map z(k+1) = F(z(k)) (period_map.hpp) is ClosedLoop::period — the simulation's own
+// code — with the disturbances and the sensor noise removed and the reference *held at its last
+// sample*: every period uses step N's schedule (qd(N), q̇d(N), τd(N), Gd(N), Hd(N), E(N), …). For
+// the reference of inertia_sweep (seed_exponential, T = 10 s) qd(N) is within 6e-5 rad of its limit
 // [1.25, 1.25]. The final equilibrium z* = F(z*) is found by Newton's method from the arm at rest
 // on qd(N); the Jacobian ∂F/∂z by central differences (step 1e-6 · max(1, |z_i|)); its
 // eigenvalues by Eigen's EigenSolver. A new controller type gets its margin by visiting its state.
@@ -71,7 +75,7 @@ struct MarginOptions {
 };
 
 struct MarginBoundary {
-  std::optional<double> simulated, predicted;
+  std::optional<double> simulated, predicted, linearised;
 };
 
 struct CoordinateMargin {
@@ -81,8 +85,10 @@ struct CoordinateMargin {
   RunStatus nominal_status = RunStatus::kOk;
   double nominal_robustness = 0.0;
   double nominal_spectral_radius = 0.0;
-  int simulations = 0;     ///< full simulations spent on the simulated boundaries
-  int linearisations = 0;  ///< linearisations spent on the predicted ones
+  int simulations = 0;  ///< full simulations spent on the simulated boundaries
+  RunStatus nominal_linearised_status = RunStatus::kOk;  ///< the linearised run's, at nominal
+  int linearisations = 0;   ///< linearisations spent on the predicted ones
+  int linearised_runs = 0;  ///< linearised runs spent on the linearised ones
 };
 
 struct ControllerMargins {
@@ -100,7 +106,7 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
                                                const std::function<void(int, int)>& progress = {});
 
 /// margins.json (SPEC §12): {"format", "scenario", "tol", "controllers": {name: {column:
-/// {"nominal", "range", "lower": {"simulated", "predicted"}, "upper": {…}, …}}}}.
+/// {"nominal", "range", "lower": {"simulated", "predicted", "linearised"}, "upper": {…}, …}}}}.
 nlohmann::ordered_json margins_json(const Scenario& scenario, const MarginOptions& options,
                                     const std::vector<ControllerMargins>& margins);
 

@@ -92,6 +92,12 @@ class PointEvaluator {
   PointOutcome evaluate(const std::vector<double>& x) const;
   /// The same outcome with its trajectory (for figures of a reported point).
   PointOutcome evaluate(const std::vector<double>& x, Trajectory& trajectory) const;
+  /// The verdict on a trajectory of the controller (under `prototype`, its design at the
+  /// point) in scenario `s` (the space applied at a point): its metrics against the twin
+  /// (SPEC §6b), its status and ρ — what evaluate() does after its run; the margins judge a
+  /// predicted run with it.
+  PointOutcome judge(const Scenario& s, const Controller& prototype,
+                     const Trajectory& trajectory) const;
 
   const std::string& controller() const { return controller_; }
 

@@ -15,6 +15,7 @@ struct ControllerState {
   std::vector<double> values;
   std::vector<std::string> names;  ///< "u_prev.0", "h.1", "limited", …
   std::vector<bool> dynamic;       ///< StateRole::kDynamic (perturbed by the linearisation)
+  std::vector<bool> constant;      ///< StateRole::kConstant (perturbed along a run only)
 };
 
 /// The controller's current run state.
