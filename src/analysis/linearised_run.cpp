@@ -67,12 +67,21 @@ LinearisedRun::LinearisedRun(const Scenario& nominal, const Controller& prototyp
     record(k, r_[kk], r_[kk + 1], steps[kk], nominal_.samples[kk]);
   }
   nominal_.size = N + 1;
+  sample_time_ = s.simulation.sample_time;
   defined_ = true;
+}
+
+bool LinearisedRun::shares_time_grid(const Scenario& perturbed) const {
+  return perturbed.steps() + 2 == static_cast<int>(r_.size()) &&
+         perturbed.simulation.sample_time == sample_time_;
 }
 
 int LinearisedRun::predict(const Scenario& perturbed, const Controller& prototype,
                            Trajectory& trajectory) const {
   if (!defined_) throw std::logic_error("LinearisedRun: the nominal run did not reach the end");
+  if (!shares_time_grid(perturbed)) {
+    throw std::logic_error("LinearisedRun: the perturbed scenario has another time grid");
+  }
   const Scenario s = without_sensor_noise(perturbed);
   PeriodMap F(s, prototype, PerturbedEntries::kDynamicAndConstant);
   if (F.base().values.size() != before_.front().values.size()) {

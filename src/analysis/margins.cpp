@@ -25,6 +25,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A point whose time grid differs from the nominal run's: the run cannot be linearised along it.
+struct NotLinearisable {};
+
 Scenario without_disturbances(Scenario s) {
   s.disturbances.clear();
   s.sensor_noise = SensorNoiseConfig{};
@@ -176,6 +179,7 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
     }
     const Controller* prototype = set->prototypes[index[c]].get();
     if (prototype == nullptr) return RunStatus::kFailed;
+    if (!along[c]->shares_time_grid(s)) throw NotLinearisable{};
     Trajectory predicted;
     along[c]->predict(s, *prototype, predicted);
     return evaluators[c]->judge(s, *prototype, predicted).status;
@@ -252,15 +256,21 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
           }
           case 5:
           case 6: {
-            if (!(m.nominal_spectral_radius < 1.0) || m.nominal_linearised_status != RunStatus::kOk)
+            // A smooth law (a final equilibrium, stable or not) whose linearised run is ok.
+            if (!std::isfinite(m.nominal_spectral_radius) ||
+                m.nominal_linearised_status != RunStatus::kOk)
               break;
             const auto bad = [&](double v) {
               return linearised_status(task.controller, point(k, v)) != RunStatus::kOk;
             };
             const double end = task.kind == 5 ? m.lower_end : m.upper_end;
             if (end == m.nominal) break;
-            (task.kind == 5 ? m.lower : m.upper).linearised =
-                find_boundary(bad, m.nominal, end, options.scan, width, &runs);
+            try {
+              (task.kind == 5 ? m.lower : m.upper).linearised =
+                  find_boundary(bad, m.nominal, end, options.scan, width, &runs);
+            } catch (const NotLinearisable&) {
+              // The coordinate moves the time grid: no linearised boundary (null).
+            }
             break;
           }
           default: {

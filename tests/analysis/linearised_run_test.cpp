@@ -1,10 +1,12 @@
 // The run predicted by the loop linearised along the nominal run (analysis/linearised_run.hpp):
-// exact at the nominal point, exact on a loop that is linear in its state, and with an error
-// second order in the deviation on the arm, each against the simulation (ClosedLoop::run).
+// the simulation at the nominal point, exact on a loop that is linear in its state, with an error
+// second order in the deviation on the arm, each against the simulation (ClosedLoop::run); and
+// it refuses a scenario on another time grid.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "smcbench/analysis/linearised_run.hpp"
@@ -40,31 +42,52 @@ Scenario with(const Scenario& base, const std::string& path, double value) {
   return s;
 }
 
+// Torque limit 40 N·m and rate limit 800 N·m/s (both reached), a 5 ms lag.
+Scenario limited_and_lagged(Scenario s) {
+  s.actuator.torque_limit = {40.0, 40.0};
+  s.actuator.rate_limit = {800.0, 800.0};
+  s.actuator.time_constant = 0.005;
+  return s;
+}
+
 Scenario inertia_sweep() {
   return load_scenario_file(std::string(SMCBENCH_SOURCE_DIR) + "/scenarios/inertia_sweep.yaml");
 }
 
-// At the nominal scenario the deviation stays zero: the prediction is the simulation, bit for
-// bit (ClosedLoop::period reproduces run()), for every controller of the scenario.
+// At the nominal scenario the deviation stays zero: the prediction is the simulation for every
+// controller of the scenario, bit for bit without an actuator lag (ClosedLoop::period reproduces
+// run()); and with the torque and rate limits active and a 5 ms lag (the limiter's flag held
+// from the right step, step 0 run as run()'s first) within 1e-11, the lag's start times
+// differing in the last bit (linearised_run.hpp).
 TEST(LinearisedRun, IsTheSimulationAtTheNominalScenario) {
-  const Scenario s = inertia_sweep();
-  const ControllerSet set = design_controllers(s);
-  for (std::size_t c = 0; c < set.prototypes.size(); ++c) {
-    const LinearisedRun along(s, *set.prototypes[c]);
-    ASSERT_TRUE(along.defined());
-    Trajectory predicted;
-    along.predict(s, *set.prototypes[c], predicted);
-    const Trajectory sim = simulated(s, *set.prototypes[c]);
-    ASSERT_EQ(predicted.size, sim.size);
-    EXPECT_EQ(predicted.status, RunStatus::kOk);
-    for (int k = 0; k < sim.size; ++k) {
-      const auto& p = predicted.samples[static_cast<std::size_t>(k)];
-      const auto& q = sim.samples[static_cast<std::size_t>(k)];
-      ASSERT_EQ(p.q, q.q) << s.controllers[c].name << " k = " << k;
-      ASSERT_EQ(p.dq, q.dq) << k;
-      ASSERT_EQ(p.tau, q.tau) << k;
-      ASSERT_EQ(p.u, q.u) << k;
-      ASSERT_EQ(p.tau_act, q.tau_act) << k;
+  const Scenario plain = inertia_sweep();
+  const Scenario limited = limited_and_lagged(plain);
+  for (const Scenario* s : {&plain, &limited}) {
+    const double tol = s == &plain ? 0.0 : 1e-11;
+    const ControllerSet set = design_controllers(*s);
+    for (std::size_t c = 0; c < set.prototypes.size(); ++c) {
+      const LinearisedRun along(*s, *set.prototypes[c]);
+      ASSERT_TRUE(along.defined());
+      Trajectory predicted;
+      along.predict(*s, *set.prototypes[c], predicted);
+      const Trajectory sim = simulated(*s, *set.prototypes[c]);
+      ASSERT_EQ(predicted.size, sim.size);
+      EXPECT_EQ(predicted.status, RunStatus::kOk);
+      int at_limit = 0;
+      for (int k = 0; k < sim.size; ++k) {
+        const auto& p = predicted.samples[static_cast<std::size_t>(k)];
+        const auto& q = sim.samples[static_cast<std::size_t>(k)];
+        const std::string where = s->controllers[c].name + " k = " + std::to_string(k);
+        ASSERT_LE((p.q - q.q).cwiseAbs().maxCoeff(), tol) << where;
+        ASSERT_LE((p.dq - q.dq).cwiseAbs().maxCoeff(), tol) << where;
+        ASSERT_LE((p.tau - q.tau).cwiseAbs().maxCoeff(), tol) << where;
+        ASSERT_LE((p.u - q.u).cwiseAbs().maxCoeff(), tol) << where;
+        ASSERT_LE((p.tau_act - q.tau_act).cwiseAbs().maxCoeff(), tol) << where;
+        at_limit += q.tau.cwiseAbs().maxCoeff() == 40.0;
+      }
+      if (s == &limited) {
+        EXPECT_GT(at_limit, 0) << s->controllers[c].name;
+      }
     }
   }
 }
@@ -84,8 +107,10 @@ TEST(LinearisedRun, IsTheSimulationOnALoopLinearInItsState) {
   const ControllerSet set = design_controllers(s);
   for (std::size_t c = 0; c < set.prototypes.size(); ++c) {
     const LinearisedRun along(s, *set.prototypes[c]);
-    for (const Scenario& p : {with(s, "plant.J1", 4.6), with(s, "plant.J1", 9.0),
-                              with(with(s, "initial.q", 0.0), "plant.J2", 6.0)}) {
+    // initial.dq reaches OSMC's constant D x(0) (D = [0, I]); initial.q only the loop.
+    for (const Scenario& p :
+         {with(s, "plant.J1", 4.6), with(s, "plant.J1", 9.0),
+          with(with(s, "initial.q", 0.0), "plant.J2", 6.0), with(s, "initial.dq", 0.3)}) {
       Trajectory predicted;
       along.predict(p, *set.prototypes[c], predicted);
       const Trajectory sim = simulated(p, *set.prototypes[c]);
@@ -117,8 +142,23 @@ TEST(LinearisedRun, ErrorIsSecondOrderInTheDeviationOnTheArm) {
                 deviation[1], error[0], error[1]);
     EXPECT_NEAR(deviation[0] / deviation[1], 2.0, 0.3) << name;
     EXPECT_NEAR(error[0] / error[1], 4.0, 0.8) << name;  // first order: 2, third: 8
-    EXPECT_LT(error[0], 0.1 * deviation[0]) << name;
+    EXPECT_LT(error[0], 0.02 * deviation[0]) << name;    // measured: 0.7 % and 0.08 %
   }
+}
+
+// The expansion is step by step: a change of the horizon (or of the sample time) is refused.
+TEST(LinearisedRun, RefusesAnotherTimeGrid) {
+  const Scenario s = inertia_sweep();
+  const ControllerSet set = design_controllers(s);
+  const LinearisedRun along(s, *set.prototypes[0]);
+  for (const Scenario& p :
+       {with(s, "simulation.horizon", 9.8), with(s, "simulation.horizon", 10.2)}) {
+    EXPECT_FALSE(along.shares_time_grid(p));
+    const ControllerSet other = design_controllers(p);
+    Trajectory t;
+    EXPECT_THROW(along.predict(p, *other.prototypes[0], t), std::logic_error);
+  }
+  EXPECT_TRUE(along.shares_time_grid(with(s, "plant.J1", 4.0)));
 }
 
 }  // namespace

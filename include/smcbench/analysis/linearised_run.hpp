@@ -20,6 +20,14 @@
 // (σ excepted: NaN, it is no state of the map), so that it is judged like one: diverged when
 // |q| or |q̇| leaves the divergence limit or a value is not finite, else its metrics and
 // requirements say ok or violated. Neither run has sensor noise (ClosedLoop::period has none).
+// At the nominal scenario the deviation stays zero and the prediction is the nominal run, which
+// is run()'s bit for bit without an actuator lag (with one, within 1e-14: period() starts the
+// lag's response at t_k + Te where run() has t_{k+1}; loop_state_test). A change that moves
+// the time grid (simulation.horizon, sample_time) cannot be expanded step by step: refused.
+// Why the perturbed loop's Jacobians and not the nominal run's (cached, ~2·dim z times
+// cheaper per prediction, and also first order): with them the prediction is exact on a loop
+// linear in its state, and it sees how the change itself alters the transient's gain — the
+// inertia that makes OSMC's transient amplify is a change of J_k, not of the defect.
 // Cost: per step one Jacobian, 2·dim z + 1 periods, dim z = 8 + the controller's entries.
 #pragma once
 
@@ -44,15 +52,20 @@ class LinearisedRun {
   bool defined() const { return defined_; }
   /// The nominal run, as recorded (what predict() returns for the nominal scenario).
   const Trajectory& nominal() const { return nominal_; }
+  /// `perturbed` has the nominal run's time grid (its steps and sample time), the one thing a
+  /// change may not move: the expansion is step by step.
+  bool shares_time_grid(const Scenario& perturbed) const;
 
   /// The predicted run of `perturbed` under `prototype` (a controller of the nominal one's type,
   /// designed for `perturbed`) into `trajectory` (its storage reused). Thread-safe.
-  /// @return the periods evaluated. @throws std::logic_error when !defined() or the
-  /// controller's state differs in layout from the nominal one's.
+  /// @return the periods evaluated. @throws std::logic_error when !defined(), when
+  /// !shares_time_grid(perturbed) or when the controller's state differs in layout from the
+  /// nominal one's.
   int predict(const Scenario& perturbed, const Controller& prototype, Trajectory& trajectory) const;
 
  private:
   bool defined_ = false;
+  double sample_time_ = 0.0;
   Trajectory nominal_;
   std::vector<Eigen::VectorXd> r_;       // z at t_0 … t_{N+1}
   std::vector<ControllerState> before_;  // the controller's state before step 0 … N

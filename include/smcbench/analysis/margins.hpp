@@ -10,7 +10,8 @@
 //  - linearised (an extension of SPEC §12): the status of the run that the loop linearised along
 //    the nominal run predicts (linearised_run.hpp), judged as a run is (PointEvaluator::judge) —
 //    its transient as well as its end. Searched only where the nominal loop has a final
-//    equilibrium (a law with a term discontinuous at σ = 0 has no derivative there either).
+//    equilibrium (a law with a term discontinuous at σ = 0 has no derivative there either), and
+//    not along a coordinate that moves the time grid (simulation.horizon, sample_time): null.
 // All three are found alike (find_boundary): a coarse scan of `scan` equally spaced points from the
 // nominal value to the end of the range brackets the first change, then bisection narrows the
 // bracket to tol × (range width); the boundary is the bracket's midpoint. A boundary narrower
