@@ -157,14 +157,20 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
     x[static_cast<std::size_t>(k)] = v;
     return x;
   };
-  // The predicted verdict at x: not designable, no equilibrium, or spectral radius ≥ 1 is bad.
-  const auto radius = [&](std::size_t c, const std::vector<double>& x) {
-    const Scenario s = space.apply(x);
+  // Controller c designed for s (the nominal design when no coordinate changes it), with the set
+  // that owns it; null when it cannot be designed.
+  const auto designed = [&](std::size_t c, const Scenario& s) {
     std::shared_ptr<const ControllerSet> set = nominal_set;
     if (set == nullptr) {
       set = std::make_shared<const ControllerSet>(design_controllers(s, DesignFailures::kRecord));
     }
     const Controller* prototype = set->prototypes[index[c]].get();
+    return std::make_pair(std::move(set), prototype);
+  };
+  // The predicted verdict at x: not designable, no equilibrium, or spectral radius ≥ 1 is bad.
+  const auto radius = [&](std::size_t c, const std::vector<double>& x) {
+    const Scenario s = space.apply(x);
+    const auto [set, prototype] = designed(c, s);
     if (prototype == nullptr) return kNaN;
     return linearise_final_equilibrium(s, *prototype).spectral_radius;
   };
@@ -173,27 +179,17 @@ std::vector<ControllerMargins> compute_margins(const ParameterSpace& space,
   std::vector<std::unique_ptr<const LinearisedRun>> along(controllers.size());
   const auto linearised_status = [&](std::size_t c, const std::vector<double>& x) {
     const Scenario s = space.apply(x);
-    std::shared_ptr<const ControllerSet> set = nominal_set;
-    if (set == nullptr) {
-      set = std::make_shared<const ControllerSet>(design_controllers(s, DesignFailures::kRecord));
-    }
-    const Controller* prototype = set->prototypes[index[c]].get();
+    const auto [set, prototype] = designed(c, s);
     if (prototype == nullptr) return RunStatus::kFailed;
     if (!along[c]->shares_time_grid(s)) throw NotLinearisable{};
     Trajectory predicted;
     along[c]->predict(s, *prototype, predicted);
     return evaluators[c]->judge(s, *prototype, predicted).status;
   };
-  {
-    const std::shared_ptr<const ControllerSet> set =
-        nominal_set ? nominal_set
-                    : std::make_shared<const ControllerSet>(
-                          design_controllers(nominal_scenario, DesignFailures::kRecord));
-    for (std::size_t c = 0; c < controllers.size(); ++c) {
-      const Controller* prototype = set->prototypes[index[c]].get();
-      if (prototype != nullptr)
-        along[c] = std::make_unique<const LinearisedRun>(nominal_scenario, *prototype);
-    }
+  for (std::size_t c = 0; c < controllers.size(); ++c) {
+    const auto [set, prototype] = designed(c, nominal_scenario);
+    if (prototype != nullptr)
+      along[c] = std::make_unique<const LinearisedRun>(nominal_scenario, *prototype);
   }
 
   // Tasks: per (controller, coordinate) its nominal point, then six boundary searches.

@@ -8,20 +8,19 @@ namespace smcbench {
 
 PeriodMap::PeriodMap(const Scenario& scenario, const Controller& prototype,
                      PerturbedEntries entries)
-    : loop_(scenario, scenario.sweep.seed, 0), controller_(prototype.clone()), which_(entries) {
+    : loop_(scenario, scenario.sweep.seed, 0), controller_(prototype.clone()) {
   controller_->reset();
-  hold(0, save_controller_state(*controller_));
+  base_ = save_controller_state(*controller_);
+  for (std::size_t i = 0; i < base_.values.size(); ++i) {
+    if (base_.dynamic[i] || (entries == PerturbedEntries::kDynamicAndConstant && base_.constant[i]))
+      entries_.push_back(i);
+  }
 }
 
 void PeriodMap::hold(int k, const ControllerState& base, double step_hint) {
   step_ = k;
   step_hint_ = step_hint;
   base_ = base;
-  entries_.clear();
-  for (std::size_t i = 0; i < base_.values.size(); ++i) {
-    if (base_.dynamic[i] || (which_ == PerturbedEntries::kDynamicAndConstant && base_.constant[i]))
-      entries_.push_back(i);
-  }
 }
 
 std::vector<std::string> PeriodMap::names() const {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -94,6 +95,23 @@ LastLane last_lane_in_batch_and_alone(const std::vector<Scenario>& scenarios,
   return {full.trajectories[last], alone.trajectories[last]};
 }
 
+// The last lane in its batch and alone agree bit for bit in `fields` at every sample (stops at
+// the first difference, as ASSERT_EQ would).
+void expect_bit_identical(const LastLane& lane,
+                          std::initializer_list<Eigen::Vector2d TrajectorySample::*> fields,
+                          const std::string& what) {
+  const Trajectory& a = lane.in_batch;
+  const Trajectory& b = lane.alone;
+  ASSERT_EQ(a.size, b.size) << what;
+  for (int k = 0; k < a.size; ++k) {
+    for (const auto field : fields) {
+      ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].*field,
+                b.samples[static_cast<std::size_t>(k)].*field)
+          << k << " " << what;
+    }
+  }
+}
+
 // max over samples of |a − b| / (1 + |a|) over q, q̇ and τ.
 double relative_difference(const Trajectory& a, const Trajectory& b) {
   if (a.size != b.size || a.status != b.status) return INFINITY;
@@ -147,16 +165,8 @@ TEST_P(Lanes, ALaneDoesNotDependOnItsBatch) {
       scenarios.back().simulation.integrator = integrator;
     }
     const LastLane lane = last_lane_in_batch_and_alone(scenarios, 0, kernel);
-    const Trajectory& a = lane.in_batch;
-    const Trajectory& b = lane.alone;
-    ASSERT_EQ(a.size, b.size);
-    for (int k = 0; k < a.size; ++k) {
-      ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
-          << k << " integrator " << static_cast<int>(integrator);
-      ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].dq,
-                b.samples[static_cast<std::size_t>(k)].dq)
-          << k << " integrator " << static_cast<int>(integrator);
-    }
+    expect_bit_identical(lane, {&TrajectorySample::q, &TrajectorySample::dq},
+                         "integrator " + std::to_string(static_cast<int>(integrator)));
   }
 }
 
@@ -172,16 +182,7 @@ TEST_P(Lanes, ALaneDoesNotDependOnItsBatchMatesAngles) {
     scenarios.push_back(s);
   }
   const LastLane lane = last_lane_in_batch_and_alone(scenarios, 1, kernel);
-  const Trajectory& a = lane.in_batch;
-  const Trajectory& b = lane.alone;
-  ASSERT_EQ(a.size, b.size);
-  for (int k = 0; k < a.size; ++k) {
-    ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].q, b.samples[static_cast<std::size_t>(k)].q)
-        << k;
-    ASSERT_EQ(a.samples[static_cast<std::size_t>(k)].tau,
-              b.samples[static_cast<std::size_t>(k)].tau)
-        << k;
-  }
+  expect_bit_identical(lane, {&TrajectorySample::q, &TrajectorySample::tau}, "");
 }
 
 TEST_P(Lanes, DivergedLanesAreMaskedAndRecordedAsTheScalarPathDoes) {

@@ -39,7 +39,6 @@ class PeriodMap {
   void hold(int k, const ControllerState& base, double step_hint = 0.0);
 
   int size() const { return kLoopStates + static_cast<int>(entries_.size()); }
-  int step() const { return step_; }
   int evaluations() const { return evaluations_; }
   const Controller& controller() const { return *controller_; }
   const ClosedLoop& loop() const { return loop_; }
@@ -64,11 +63,10 @@ class PeriodMap {
  private:
   ClosedLoop loop_;
   std::unique_ptr<Controller> controller_;
-  PerturbedEntries which_;
   int step_ = 0;
   double step_hint_ = 0.0;
   ControllerState base_;
-  std::vector<std::size_t> entries_;  // the controller's entries in z
+  std::vector<std::size_t> entries_;  // the controller's entries in z (by role: fixed per type)
   int evaluations_ = 0;
 };
 
